@@ -13,6 +13,16 @@ option(SHOCKCHAIN_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SHOCKCHAIN_TESTS "Build the tests" ON)
 option(SHOCKCHAIN_FUZZ "Build the libFuzzer targets (clang; implies ASan + UBSan)" OFF)
 option(SHOCKCHAIN_BENCHMARKS "Build the Google Benchmark targets (libbenchmark-dev)" OFF)
+option(SHOCKCHAIN_NATIVE "Compile for this machine's CPU (-march=native; not with the sanitizers or fuzzing)" ON)
+
+# No floating-point contraction anywhere: an a*b+c stays two rounded operations whatever the target ISA,
+# so a -march=native build gives the bits of a portable one (docs/PERFORMANCE.md: checked by checksum).
+# -fno-math-errno: no code reads errno after a math call; without it sqrt keeps a scalar errno branch
+# and the Hertz loop cannot vectorise. sqrt is correctly rounded either way (IEEE 754), so no bit changes.
+add_compile_options(-ffp-contract=off -fno-math-errno)
+if(SHOCKCHAIN_NATIVE AND NOT SHOCKCHAIN_SANITIZE AND NOT SHOCKCHAIN_FUZZ)
+  add_compile_options(-march=native)
+endif()
 
 find_package(Boost 1.74 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

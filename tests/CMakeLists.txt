@@ -76,7 +76,7 @@ shockchain_catch_test(test_scene_law SOURCES test_scene_law.cpp LIBS shockchain_
 
 # CLI tests: shell scripts that run the built binary.
 find_program(SHOCKCHAIN_BASH bash REQUIRED)
-foreach(script contact_bad_input contact_output)
+foreach(script contact_bad_input contact_output bench)
   add_test(NAME "cli: ${script}"
            COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh $<TARGET_FILE:shockchain>
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

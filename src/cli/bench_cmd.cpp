@@ -1,13 +1,17 @@
 /// \file
-/// `shockchain bench`: throughput of the run loop (the same verlet_step and contact kernels that
-/// `shockchain run` and the tests use), without output I/O or diagnostics.
+/// `shockchain bench`: throughput of the run loop without output I/O or diagnostics. `--loop advance`
+/// (default) times advance(), `--loop step` verlet_step() per step, the kernel of `shockchain run`; both
+/// evaluate the same contact kernels in the same order and end in the same bits (`checksum_m`).
 #include "cli/commands.hpp"
 
 #include "shockchain/simulate.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <string>
+#include <vector>
 
 namespace shockchain::cli {
 
@@ -34,17 +38,30 @@ Scene bench_scene(const BenchArgs& a)
         sc.set(buf);
     }
     sc.set("diagnostics.end_margin=1");
+    for (const std::string& kv : a.sets) sc.set(kv);
     return sc;
 }
 
 template <class S> int bench(const BenchArgs& a, const Scene& sc)
 {
-    RunSetup<S> r = make_setup<S>(sc);
-    ChainState<S> st = initial_state(r.model, r.v0, r.v_first);
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long long k = 0; k < a.steps; ++k) verlet_step<false>(r.model, st, [](const ChainState<S>&) {});
-    const auto t1 = std::chrono::steady_clock::now();
-    const double wall = std::chrono::duration<double>(t1 - t0).count();
+    const RunSetup<S> r = make_setup<S>(sc);
+    // Every repetition starts from the initial state and runs the same steps: the same final state.
+    // The state is rebuilt, not copied, so that the peak memory is that of one state.
+    std::vector<double> walls;
+    ChainState<S> st;
+    for (int rep = 0; rep < a.repeat; ++rep) {
+        st = ChainState<S>{};
+        st = initial_state(r.model, r.v0, r.v_first);
+        const auto t0 = std::chrono::steady_clock::now();
+        if (a.loop == "advance") advance(r.model, st, a.steps);
+        else for (long long k = 0; k < a.steps; ++k) verlet_step<false>(r.model, st, [](const ChainState<S>&) {});
+        const auto t1 = std::chrono::steady_clock::now();
+        walls.push_back(std::chrono::duration<double>(t1 - t0).count());
+    }
+    std::vector<double> sorted = walls;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t m = sorted.size();
+    const double wall = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
     S checksum = st.uH;
     for (const S& u : st.u) checksum += u;
     if (!is_finite(checksum)) throw NumericalError("bench: the state became non-finite (time step too large?)");
@@ -52,16 +69,21 @@ template <class S> int bench(const BenchArgs& a, const Scene& sc)
     const double ps = static_cast<double>(r.model.n) * static_cast<double>(a.steps) / wall;
     const double cs = static_cast<double>(contacts) * static_cast<double>(a.steps) / wall;
     if (a.json) {
+        std::string runs, sets;
+        for (const double w : walls) runs += (runs.empty() ? "" : ", ") + fmt(w, 6);
+        for (const std::string& kv : a.sets) sets += (sets.empty() ? "\"" : ", \"") + json_escape(kv) + "\"";
         std::printf("{\"case\": \"%s\", \"n\": %lld, \"steps\": %lld, \"dt_s\": %.17g, \"precision\": \"%s\", "
-                    "\"wall_s\": %.9g, \"particle_steps_per_s\": %.6g, \"contact_steps_per_s\": %.6g, "
+                    "\"sets\": [%s], \"loop\": \"%s\", \"repeat\": %d, \"wall_s\": %.9g, \"wall_s_runs\": [%s], "
+                    "\"particle_steps_per_s\": %.6g, \"contact_steps_per_s\": %.6g, "
                     "\"hertz_fast_path\": %s, \"checksum_m\": %.17g}\n",
                     a.bench_case.c_str(), static_cast<long long>(r.model.n), a.steps, to_double(r.model.dt),
-                    std::string(precision_name<S>()).c_str(), wall, ps, cs, hertz_fast_path(r.model) ? "true" : "false",
-                    to_double(checksum));
+                    std::string(precision_name<S>()).c_str(), sets.c_str(), a.loop.c_str(), a.repeat, wall, runs.c_str(), ps, cs,
+                    hertz_fast_path(r.model) ? "true" : "false", to_double(checksum));
     } else {
-        std::printf("%s n=%d steps=%lld dt=%.4g s %s: %.4g s wall, %.4g particle-steps/s, %.4g contact-steps/s\n",
+        std::printf("%s n=%d steps=%lld dt=%.4g s %s, loop %s: %.4g s wall (median of %d), %.4g particle-steps/s, "
+                    "%.4g contact-steps/s\n",
                     a.bench_case.c_str(), r.model.n, a.steps, to_double(r.model.dt),
-                    std::string(precision_name<S>()).c_str(), wall, ps, cs);
+                    std::string(precision_name<S>()).c_str(), a.loop.c_str(), wall, a.repeat, ps, cs);
     }
     return exit_ok;
 }
@@ -71,6 +93,9 @@ int bench_command(const BenchArgs& a)
 {
     if (a.n < 2) throw UsageError("--n " + std::to_string(a.n) + ": valid range integer >= 2");
     if (a.steps < 1) throw UsageError("--steps " + std::to_string(a.steps) + ": valid range integer >= 1");
+    if (a.repeat < 1) throw UsageError("--repeat " + std::to_string(a.repeat) + ": valid range integer >= 1");
+    if (a.loop != "advance" && a.loop != "step")
+        throw UsageError("--loop " + a.loop + ": valid values are advance, step");
     const Scene sc = bench_scene(a);
     return with_precision(a.precision, [&](auto tag) { return bench<typename decltype(tag)::type>(a, sc); });
 }

@@ -50,6 +50,9 @@ struct BenchArgs {
     double dt = 0;  // 0: the case's default
     std::string precision = "double";
     bool json = false;
+    int repeat = 3;                  // timed repetitions from the initial state; the median is reported
+    std::string loop = "advance";    // advance (fused, time-skewed) | step (verlet_step per step)
+    std::vector<std::string> sets;   // scene overrides KEY=VALUE applied after the case's own
 };
 int bench_command(const BenchArgs& a);
 

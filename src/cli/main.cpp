@@ -64,6 +64,13 @@ int main(int argc, char** argv)
     bench->add_option("--dt", ba.dt, "time step [s] (default: 2.3e-9 for hertz-chain, eq. (19) for paper)");
     bench->add_option("--precision", ba.precision, "double | long-double | float128 | mp50")->capture_default_str();
     bench->add_flag("--json", ba.json, "print a JSON object");
+    bench->add_option("--repeat", ba.repeat, "timed repetitions, each from the initial state; wall_s is their median")
+        ->capture_default_str();
+    bench->add_option("--loop", ba.loop,
+                      "advance (advance(): fused kicks, time-skewed tiles) | step (verlet_step() per step); "
+                      "both give the same bits")
+        ->capture_default_str();
+    bench->add_option("--set", ba.sets, "override a scene key of the case, KEY=VALUE (repeatable; see `shockchain keys`)");
 
     bool markdown = false;
     auto* keys = app.add_subcommand("keys", "list every scene key with unit, default and valid range");

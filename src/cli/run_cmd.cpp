@@ -147,9 +147,9 @@ std::string manifest_json(const Scene& sc, const RunArgs& a)
     const std::time_t now = std::time(nullptr);
     std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     o << "{\n  \"shockchain_version\": \"" << version << "\",\n  \"compiler\": \"" << __VERSION__
-      << "\",\n  \"date\": \"" << date << "\",\n  \"scene_file\": \"" << a.scene << "\",\n  \"precision\": \""
+      << "\",\n  \"date\": \"" << date << "\",\n  \"scene_file\": \"" << json_escape(a.scene) << "\",\n  \"precision\": \""
       << a.precision << "\",\n  \"overrides\": [";
-    for (std::size_t i = 0; i < a.sets.size(); ++i) o << (i ? ", " : "") << '"' << a.sets[i] << '"';
+    for (std::size_t i = 0; i < a.sets.size(); ++i) o << (i ? ", " : "") << '"' << json_escape(a.sets[i]) << '"';
     o << "],\n  \"scene\": " << sc.to_json(2) << "\n}\n";
     return o.str();
 }

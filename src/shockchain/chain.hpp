@@ -13,6 +13,8 @@
 #include "shockchain/contact/regime.hpp"
 #include "shockchain/timestep_eq19.hpp"
 
+#include <algorithm>
+#include <stdexcept>
 #include <vector>
 
 namespace shockchain {
@@ -66,9 +68,7 @@ template <class S> bool contact_active(const ChainModel<S>& md, int j)
     return (j > 0 && j < md.n) || (j == 0 && md.hammer) || (j == md.n && md.wall);
 }
 
-/// Contact forces at the current displacements, then the net forces. With \p Monitor, also the
-/// repulsive stiffness of every contact.
-/// "Model only what a scene needs": a Hertz-only chain without adhesion takes a branch-free loop over
+/// "Model only what a scene needs": whether the particle contacts take the Hertz fast path. A Hertz-only chain without adhesion takes a branch-free loop over
 /// the particle contacts (no history, no regime bookkeeping; it vectorises); its arithmetic is that of
 /// update() for ContactModel::hertz, so both give bitwise identical forces. The regime labels of those
 /// contacts are refreshed by refresh_regimes() before they are written out.
@@ -88,16 +88,19 @@ template <class S> void refresh_regimes(const ChainModel<S>& md, ChainState<S>& 
     }
 }
 
-template <bool Monitor, class S> void compute_forces(const ChainModel<S>& md, ChainState<S>& st)
+namespace detail {
+/// Forces of the particle contacts \f$j \in [lo, hi)\f$, \f$1 \le lo\f$, \f$hi \le N\f$ (eq. (3) on the Hertz fast
+/// path, update() otherwise), with \p Monitor also their repulsive stiffness.
+template <bool Monitor, class S>
+void particle_contact_forces(const ChainModel<S>& md, ChainState<S>& st, std::size_t lo, std::size_t hi)
 {
-    const std::size_t n = static_cast<std::size_t>(md.n);
     const ContactLaw<S>& pp = md.pp;
     if (hertz_fast_path(md)) {
         const S c = pp.hertz_c;
         const S two_E = S(2) * pp.p.E_star, R0 = pp.p.R0;
         S* __restrict f = st.f.data();
         const S* __restrict u = st.u.data();
-        for (std::size_t j = 1; j < n; ++j) {
+        for (std::size_t j = lo; j < hi; ++j) {
             using std::sqrt;
             const S h = u[j - 1] - u[j];
             const S hp = h > S(0) ? h : S(0);
@@ -105,13 +108,43 @@ template <bool Monitor, class S> void compute_forces(const ChainModel<S>& md, Ch
             if constexpr (Monitor) st.k_rep[j] = two_E * sqrt(R0 * hp);  // hertz::stiffness
         }
     } else {
-        for (std::size_t j = 1; j < n; ++j)
+        for (std::size_t j = lo; j < hi; ++j)
             st.f[j] = update<Monitor>(pp, st.hist[j], st.u[j - 1] - st.u[j], &st.k_rep[j]);
     }
+}
+
+/// Force of the tool contact (contact 0) and the hammer's net force: hydraulic force minus it.
+template <bool Monitor, class S> void tool_force(const ChainModel<S>& md, ChainState<S>& st)
+{
     st.f[0] = md.hammer ? update<Monitor>(md.tool, st.hist[0], st.uH - st.u[0], &st.k_rep[0]) : S(0);
-    st.f[n] = md.wall ? update<Monitor>(md.wall_law, st.hist[n], st.u[n - 1], &st.k_rep[n]) : S(0);
-    for (std::size_t i = 0; i < n; ++i) st.F[i] = st.f[i] - st.f[i + 1];
     st.FH = (st.hydraulic_on ? md.P : S(0)) - st.f[0];
+}
+
+/// Force of the wall contact (contact N).
+template <bool Monitor, class S> void wall_force(const ChainModel<S>& md, ChainState<S>& st)
+{
+    const std::size_t n = static_cast<std::size_t>(md.n);
+    st.f[n] = md.wall ? update<Monitor>(md.wall_law, st.hist[n], st.u[n - 1], &st.k_rep[n]) : S(0);
+}
+
+/// Net forces \f$\bar F_i = f_i - f_{i+1}\f$ of the particles \f$i \in [lo, hi)\f$.
+template <class S> void net_forces(ChainState<S>& st, std::size_t lo, std::size_t hi)
+{
+    S* __restrict F = st.F.data();
+    const S* __restrict f = st.f.data();
+    for (std::size_t i = lo; i < hi; ++i) F[i] = f[i] - f[i + 1];
+}
+} // namespace detail
+
+/// Contact forces at the current displacements, then the net forces. With \p Monitor, also the
+/// repulsive stiffness of every contact.
+template <bool Monitor, class S> void compute_forces(const ChainModel<S>& md, ChainState<S>& st)
+{
+    const std::size_t n = static_cast<std::size_t>(md.n);
+    detail::particle_contact_forces<Monitor>(md, st, 1, n);
+    detail::tool_force<Monitor>(md, st);
+    detail::wall_force<Monitor>(md, st);
+    detail::net_forces(st, 0, n);
 }
 
 /// Initial state: every body at rest at zero displacement with the given velocities, forces evaluated.
@@ -158,6 +191,80 @@ template <bool Monitor, class S, class Probe> void verlet_step(const ChainModel<
     for (std::size_t i = 0; i < n; ++i) st.v[i] += st.F[i] * kick;
     if (md.hammer) st.vH += st.FH * half_dt / md.M;
     ++st.step;
+}
+
+/// Tiling of advance(): \p width particles per tile and \p steps time steps per sweep
+/// (width > 2 steps); the defaults keep a tile of the Hertz chain (4 arrays of 8 bytes) in L2.
+struct AdvanceTiling {
+    std::size_t width = 4096;
+    long long steps = 32;
+};
+
+/// \p steps steps of verlet_step() without monitor or probe, with the same arithmetic in the same order
+/// for every particle and contact, so the state after it is bitwise that of \p steps calls of
+/// verlet_step<false>() (tested). Two rearrangements make it faster, neither changes an operation:
+/// - the closing half kick (17) of one step and the opening half kick of the next are done in one loop
+///   (as two separate additions, \f$v \leftarrow (v + \bar F\,\Delta t/2m) + \bar F\,\Delta t/2m\f$);
+/// - time skewing: step \f$t\f$ of a sweep runs on particles \f$[p - 2t, p + w - 2t)\f$ of tile \f$p\f$. Step \f$t\f$ at
+///   particle \f$i\f$ reads \f$u_{i\pm1}\f$ and \f$\bar F_i\f$ of step \f$t-1\f$, which step \f$t-1\f$ has finished once it has
+///   passed \f$i + 1\f$; the lag of 2 per step keeps every read of step \f$t-1\f$'s values ahead of step \f$t\f$'s
+///   overwrites. A sweep of \p tiling.steps steps then streams the chain through memory once, not once per
+///   step, which keeps the throughput per particle flat up to \f$N = 10^6\f$.
+/// The caller makes no change to the state between the steps (shockchain run switches the hydraulic
+/// force and samples diagnostics per step, so it uses verlet_step()).
+template <class S> void advance(const ChainModel<S>& md, ChainState<S>& st, long long steps, AdvanceTiling tiling = {})
+{
+    if (steps <= 0) return;
+    if (tiling.width <= static_cast<std::size_t>(2 * tiling.steps))
+        throw std::invalid_argument("advance: the tile width must exceed twice the steps per sweep");
+    const std::size_t n = static_cast<std::size_t>(md.n);
+    const S half_dt = md.dt / S(2);
+    const S kick = half_dt / md.m;
+    // One step on particles [lo, hi): kicks and drift, the forces the new positions complete, and the
+    // net forces whose two contacts are both known (F_i needs f_{i+1}: contact hi is done by the next tile).
+    const auto sweep_part = [&](std::size_t lo, std::size_t hi, bool first) {
+        if (lo == 0 && md.hammer) {
+            if (!first) st.vH += st.FH * half_dt / md.M;
+            st.vH += st.FH * half_dt / md.M;
+            st.uH += st.vH * md.dt;
+        }
+        S* __restrict u = st.u.data();
+        S* __restrict v = st.v.data();
+        const S* __restrict F = st.F.data();
+        if (first) {
+            for (std::size_t i = lo; i < hi; ++i) {
+                v[i] += F[i] * kick;
+                u[i] += v[i] * md.dt;
+            }
+        } else {
+            for (std::size_t i = lo; i < hi; ++i) {
+                S vi = v[i] + F[i] * kick;
+                vi += F[i] * kick;
+                v[i] = vi;
+                u[i] += vi * md.dt;
+            }
+        }
+        detail::particle_contact_forces<false>(md, st, std::max<std::size_t>(lo, 1), hi);
+        if (lo == 0) detail::tool_force<false>(md, st);
+        if (hi == n) detail::wall_force<false>(md, st);
+        detail::net_forces(st, lo == 0 ? 0 : lo - 1, hi == n ? n : hi - 1);
+    };
+    const std::size_t w = tiling.width;
+    for (long long k0 = 0; k0 < steps; k0 += tiling.steps) {
+        const long long nt = std::min(tiling.steps, steps - k0);
+        const std::size_t reach = n + static_cast<std::size_t>(2 * (nt - 1));  // the last step's window must pass n
+        for (std::size_t p = 0; p < reach; p += w) {
+            for (long long t = 0; t < nt; ++t) {
+                const std::size_t lag = static_cast<std::size_t>(2 * t);
+                const std::size_t lo = p > lag ? p - lag : 0;
+                const std::size_t hi = std::min(n, p + w > lag ? p + w - lag : 0);
+                if (lo < hi) sweep_part(lo, hi, k0 + t == 0);
+            }
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) st.v[i] += st.F[i] * kick;
+    if (md.hammer) st.vH += st.FH * half_dt / md.M;
+    st.step += steps;
 }
 
 } // namespace shockchain

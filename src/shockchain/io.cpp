@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <unistd.h>
@@ -90,6 +91,25 @@ std::vector<std::string> read_path_values(const std::string& arg)
         if (!arg.empty() && arg.back() == ',') throw InputError("--path: empty entry after the last comma");
     }
     if (out.empty()) throw InputError("--path '" + arg + "': no overlap values; give a comma-separated list or a file");
+    return out;
+}
+
+std::string json_escape(const std::string& text)
+{
+    std::string out;
+    for (const char ch : text) {
+        const auto c = static_cast<unsigned char>(ch);
+        if (ch == '"' || ch == '\\') {
+            out += '\\';
+            out += ch;
+        } else if (c < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+            out += buf;
+        } else {
+            out += ch;
+        }
+    }
     return out;
 }
 

@@ -23,6 +23,9 @@ template <class S> std::string fmt(const S& x, int digits)
 
 /// Write \p content to \p path through a temporary file in the same folder and a rename, so that
 /// \p path is either absent or complete.
+/// \p text as the body of a JSON string: quotes, backslashes and control characters escaped.
+std::string json_escape(const std::string& text);
+
 void atomic_write(const std::filesystem::path& path, const std::string& content);
 
 /// Read a whole file; IoError naming it on failure.

@@ -25,6 +25,7 @@ inline const char* const work_root = \"${CMAKE_CURRENT_BINARY_DIR}/work\";
 
 set(chain_tests
   test_simulate_ledger_convergence:convergence
+  test_chain_advance:property,unit
   test_simulate_verlet_identity:property
   test_simulate_stability:property,cli
   test_simulate_paper_scene:property

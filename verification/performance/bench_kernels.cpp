@@ -6,6 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 using namespace shockchain;
 
 namespace {
@@ -43,7 +45,9 @@ template <class S> void law_eval(benchmark::State& state)
     state.SetItemsProcessed(state.iterations());
 }
 
-template <class S> void chain_run(benchmark::State& state, bool hertz)
+/// Whole-run throughput: one benchmark iteration is one verlet_step() (the run loop), or
+/// \p advance_steps steps of advance() (the bench loop) when that is > 0.
+template <class S> void chain_run(benchmark::State& state, bool hertz, long long advance_steps = 0)
 {
     Scene sc;
     sc.set("chain.count=" + std::to_string(state.range(0)));
@@ -55,9 +59,12 @@ template <class S> void chain_run(benchmark::State& state, bool hertz)
         sc.set("hammer.energy_J_per_g=1");
     RunSetup<S> r = make_setup<S>(sc);
     ChainState<S> st = initial_state(r.model, r.v0, r.v_first);
-    for (auto _ : state) verlet_step<false>(r.model, st, [](const ChainState<S>&) {});
+    if (advance_steps > 0)
+        for (auto _ : state) advance(r.model, st, advance_steps);
+    else
+        for (auto _ : state) verlet_step<false>(r.model, st, [](const ChainState<S>&) {});
     benchmark::DoNotOptimize(st.u.data());
-    state.SetItemsProcessed(state.iterations() * state.range(0));  // particle-steps
+    state.SetItemsProcessed(state.iterations() * state.range(0) * std::max(advance_steps, 1LL));  // particle-steps
 }
 } // namespace
 
@@ -70,7 +77,9 @@ LAW(mp50, "mp50");
 
 void hertz_chain(benchmark::State& s) { chain_run<double>(s, true); }
 void paper_chain(benchmark::State& s) { chain_run<double>(s, false); }
+void hertz_chain_advance(benchmark::State& s) { chain_run<double>(s, true, 64); }
 BENCHMARK(hertz_chain)->RangeMultiplier(10)->Range(100, 1000000);
+BENCHMARK(hertz_chain_advance)->RangeMultiplier(10)->Range(100, 1000000);
 BENCHMARK(paper_chain)->RangeMultiplier(10)->Range(100, 1000000);
 
 BENCHMARK_MAIN();

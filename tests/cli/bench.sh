@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# `shockchain bench`: the JSON contract of the performance issue (particle_steps_per_s,
+# contact_steps_per_s, wall_s, n, steps, precision, consistent with each other); `--loop advance` and
+# `--loop step` end in the same bits (checksum_m) in double and float128; the general contact law
+# reproduces the Hertz fast path's bits when it has nothing else to do (never-yielding elastoplastic
+# law; adhesion on with zero work), so the timing difference between them is bookkeeping only
+# (docs/PERFORMANCE.md); bad options exit 1 (usage) or 2 (scene input) naming the option or key.
+# Usage: bench.sh <path to shockchain>
+set -uo pipefail
+bin=$1
+py=/usr/bin/python3
+fails=0
+checks=0
+fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+
+# field <json> <name>
+field() { $py -c 'import json,sys; print(json.loads(sys.argv[1])[sys.argv[2]])' "$1" "$2"; }
+
+bench() { "$bin" bench --json --repeat 1 "$@"; }
+
+# 1. The contract fields, and throughput = work / wall.
+j=$(bench --case hertz-chain --n 100 --steps 2000 --dt 2.3e-9) || fail "hertz-chain bench exited $?"
+checks=$((checks + 1))
+$py - "$j" << 'PY' || fail "JSON contract: $j"
+import json, sys
+d = json.loads(sys.argv[1])
+for k in ("particle_steps_per_s", "contact_steps_per_s", "wall_s", "n", "steps", "precision"):
+    assert k in d, k
+assert d["n"] == 100 and d["steps"] == 2000 and d["precision"] == "double" and d["dt_s"] == 2.3e-9
+# printed with 6 and 9 significant digits: agreement to 1e-5 relative is the printing's resolution
+assert abs(d["particle_steps_per_s"] * d["wall_s"] / (100 * 2000) - 1) < 1e-5
+assert abs(d["contact_steps_per_s"] * d["wall_s"] / (99 * 2000) - 1) < 1e-5  # free ends: 99 contacts
+assert d["hertz_fast_path"] is True
+PY
+
+# 2. advance() and verlet_step() per step: the same bits (the checksum is printed with 17 digits).
+for prec in double float128; do
+  for c in "hertz-chain --n 50 --steps 3000" "paper --n 30 --steps 3000"; do
+    checks=$((checks + 1))
+    a=$(field "$(bench --case $c --precision $prec --loop advance)" checksum_m)
+    s=$(field "$(bench --case $c --precision $prec --loop step)" checksum_m)
+    [ -n "$a" ] && [ "$a" = "$s" ] || fail "$c $prec: advance checksum $a, step checksum $s"
+  done
+done
+
+# 3. "Model only what a scene needs": the general law, given the Hertz chain, gives the fast path's bits.
+fast=$(bench --case hertz-chain --n 64 --steps 5000)
+for extra in "--set contact.model=elastoplastic --set particle.yield_stress_Pa=1e15" \
+             "--set adhesion.enabled=true --set adhesion.work_J_per_m2=0"; do
+  checks=$((checks + 1))
+  # shellcheck disable=SC2086
+  gen=$(bench --case hertz-chain --n 64 --steps 5000 $extra)
+  [ "$(field "$gen" hertz_fast_path)" = "False" ] || fail "$extra: still on the fast path"
+  [ "$(field "$gen" checksum_m)" = "$(field "$fast" checksum_m)" ] ||
+    fail "$extra: checksum $(field "$gen" checksum_m) != fast path $(field "$fast" checksum_m)"
+done
+
+# 4. Bad options: exit code and a message naming the option (or key) and its valid range.
+# expect <exit code> <stderr pattern> -- <bench arguments>
+expect() {
+  local want=$1 pat=$2
+  shift 3
+  checks=$((checks + 1))
+  local err rc
+  err=$("$bin" bench "$@" 2>&1 > /dev/null)
+  rc=$?
+  [ "$rc" -eq "$want" ] || fail "bench $*: exit $rc, expected $want"
+  grep -qF -- "$pat" <<< "$err" || fail "bench $*: stderr lacks '$pat': $err"
+}
+expect 1 "--repeat 0: valid range integer >= 1" -- --repeat 0
+expect 1 "--loop leapfrog: valid values are advance, step" -- --loop leapfrog
+expect 1 "--n 1: valid range integer >= 2" -- --n 1
+expect 1 "--case nope: valid values are hertz-chain, paper" -- --case nope
+expect 2 "chain.cuont" -- --set chain.cuont=5
+
+echo "$checks checks, $fails failures"
+[ "$fails" -eq 0 ]
