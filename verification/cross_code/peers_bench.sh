@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
-# Throughput of the 100-sphere Hertz chain, 1e5 steps at dt = 2.3 ns: LAMMPS (its own "Loop time of ..."
-# of the run, no dump) against `shockchain bench --case hertz-chain` (its timed run loop), interleaved,
-# pinned to core 1 when taskset can; prints the median throughput ratio shockchain / LAMMPS and writes
-# docs/verification/peers_bench.md (a generated fragment).
+# Throughput of the 100-sphere Hertz chain, 1e5 steps at dt = 2.3 ns: LAMMPS, LIGGGHTS and Yade (each peer's
+# own run-loop time, no output) against `shockchain bench --case hertz-chain` (its timed advance() loop),
+# interleaved (each repetition: LAMMPS, LIGGGHTS, Yade, shockchain), each pinned to core 1 when taskset can;
+# prints shockchain's median throughput ratio to each peer and writes docs/verification/peers_bench.md
+# (a generated fragment).
 # Usage: verification/cross_code/peers_bench.sh        (env: XC_REPS=5 (3..9), SHOCKCHAIN=path, XC_WORK=dir)
 # Installs Debian's lammps when `lmp` is missing; builds build-xc/shockchain unless SHOCKCHAIN is set.
+# LIGGGHTS (`liggghts`) and Yade (`yade`) run when on PATH and are skipped (with a line saying so) otherwise;
+# lammps_hertz_chain/run.sh installs them.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/common.sh"
@@ -20,75 +23,150 @@ pin=$(xc_pin)
 n=100
 steps=100000
 
+# Peers, in the order of each repetition: name, command (run in $work), how its loop time is read.
+peers="LAMMPS"
+skipped=""
+if command -v liggghts > /dev/null 2>&1; then peers="$peers LIGGGHTS"; else
+    echo "liggghts not found on PATH: skipping LIGGGHTS" >&2; skipped="$skipped LIGGGHTS"; fi
+if command -v yade > /dev/null 2>&1; then peers="$peers Yade"; else
+    echo "yade not found on PATH: skipping Yade" >&2; skipped="$skipped Yade"; fi
+peer_cmd() {  # $1 = peer; the command with paths relative to the repository root when $2 = rel
+    local d=$here
+    if [ "${2:-}" = rel ]; then d=verification/cross_code; fi
+    case $1 in
+    LAMMPS) echo "lmp -in $d/lammps_hertz_chain/in.hertz_chain -var data chain.data -var steps $steps -var every 0 -log log.lammps -screen none" ;;
+    LIGGGHTS) echo "liggghts -in $d/liggghts_hertz_chain/in.hertz_chain -var data chain.data -var steps $steps -var every 0 -log log.liggghts -screen none" ;;
+    Yade) echo "yade -n -x $d/yade_hertz_chain/hertz_chain.py - $steps 0" ;;
+    esac
+}
+peer_log() {  # $1 = peer: the file its loop time is read from
+    case $1 in LAMMPS) echo "$work/log.lammps" ;; LIGGGHTS) echo "$work/log.liggghts" ;; Yade) echo "$work/Yade.out" ;; esac
+}
+peer_time() {  # $1 = peer: its loop time [s] of the run just made
+    case $1 in
+    LAMMPS | LIGGGHTS) sed -n 's/^Loop time of \([0-9.e+-]*\) on.*/\1/p' "$(peer_log "$1")" ;;
+    Yade) sed -n "s/^yade loop time of \([0-9.e+-]*\) s for $steps steps\$/\1/p" "$(peer_log "$1")" ;;
+    esac
+}
+
 /usr/bin/python3 "$here/lammps_hertz_chain/chain_geometry.py" "$work/chain.data" $n > "$work/D.txt"
-lmp_cmd="lmp -in $here/lammps_hertz_chain/in.hertz_chain -var data chain.data -var steps $steps -var every 0 -log log.lammps -screen none"
 sc_cmd="$sc bench --case hertz-chain --n $n --steps $steps --dt 2.3e-9 --json"
 load0=$(cut -d' ' -f1-3 /proc/loadavg)
-: > "$work/lammps.txt"
+for p in $peers; do : > "$work/$p.txt"; done
 : > "$work/shockchain.txt"
 for r in $(seq 1 "$reps"); do
-    (cd "$work" && $pin $lmp_cmd)
-    sed -n 's/^Loop time of \([0-9.e+-]*\) on.*/\1/p' "$work/log.lammps" >> "$work/lammps.txt"
+    for p in $peers; do
+        rm -f "$(peer_log "$p")"
+        # shellcheck disable=SC2046  # the command is split into words on purpose
+        (cd "$work" && $pin $(peer_cmd "$p") > "$work/$p.out" 2>&1) || {
+            echo "$p failed (repetition $r); its output: $work/$p.out" >&2; exit 1; }
+        t=$(peer_time "$p")
+        if [ -z "$t" ]; then echo "$p: no loop time found (repetition $r); see $work" >&2; exit 1; fi
+        echo "$t" >> "$work/$p.txt"
+    done
     $pin $sc_cmd >> "$work/shockchain.txt"
 done
 load1=$(cut -d' ' -f1-3 /proc/loadavg)
 
-/usr/bin/python3 - "$work" "$n" "$steps" > "$work/result.txt" << 'EOF'
+# rows.md: the table rows (a group per peer, then shockchain); ratios.md: a ratio line per peer;
+# summary.txt: the final stdout lines; medians.txt: the medians.
+/usr/bin/python3 - "$work" "$n" "$steps" "$reps" $peers << 'EOF'
 import json, statistics, sys
-work, n, steps = sys.argv[1], int(sys.argv[2]), int(sys.argv[3])
-lt = [float(x) for x in open(f"{work}/lammps.txt").read().split()]
+work, n, steps, reps, peers = sys.argv[1], int(sys.argv[2]), int(sys.argv[3]), sys.argv[4], sys.argv[5:]
+label = {"LAMMPS": "LAMMPS loop time [s]", "LIGGGHTS": "LIGGGHTS loop time [s]",
+         "Yade": "Yade O.run wall time [s]"}
 sj = [json.loads(l) for l in open(f"{work}/shockchain.txt") if l.strip()]
-lp = [n * steps / t for t in lt]
 sp = [j["particle_steps_per_s"] for j in sj]
 sw = [j["wall_s"] for j in sj]
-ml, ms = statistics.median(lp), statistics.median(sp)
-print(f"{ml:.6g} {ms:.6g} {ms / ml:.4g}")
-print(" ".join(f"{t:.4g}" for t in lt))
-print(" ".join(f"{p:.4g}" for p in lp))
-print(" ".join(f"{t:.4g}" for t in sw))
-print(" ".join(f"{p:.4g}" for p in sp))
-print(f"{min(sp) / max(lp):.3g} {max(sp) / min(lp):.3g}")
+ms = statistics.median(sp)
+fmt = lambda xs: " ".join(f"{x:.4g}" for x in xs)
+rows, ratios, summary, meds = [], [], [], []
+for p in peers:
+    lt = [float(x) for x in open(f"{work}/{p}.txt").read().split()]
+    lp = [n * steps / t for t in lt]
+    ml = statistics.median(lp)
+    meds.append(f"{p} {ml:.4g}")
+    rows.append(f"| {label[p]} | {fmt(lt)} | |")
+    rows.append(f"| {p} particle-steps/s | {fmt(lp)} | {ml:.6g} |")
+    ratios.append(f"**Throughput ratio shockchain / {p} (medians): {ms / ml:.4g}** "
+                  f"(range over all pairs of runs: {min(sp) / max(lp):.3g} .. {max(sp) / min(lp):.3g}).")
+    summary.append(f"shockchain/{p} throughput ratio (median of {reps}): {ms / ml:.4g}")
+rows.append(f"| shockchain wall_s [s] | {fmt(sw)} | |")
+rows.append(f"| shockchain particle-steps/s | {fmt(sp)} | {ms:.6g} |")
+meds.append(f"shockchain {ms:.4g}")
+open(f"{work}/rows.md", "w").write("\n".join(rows) + "\n")
+open(f"{work}/ratios.md", "w").write("\n\n".join(ratios) + "\n")
+open(f"{work}/summary.txt", "w").write("\n".join(summary) + "\n")
+open(f"{work}/medians.txt", "w").write(", ".join(meds) + "\n")
 EOF
-read -r med_l med_s ratio < <(sed -n 1p "$work/result.txt")
-lt=$(sed -n 2p "$work/result.txt"); lp=$(sed -n 3p "$work/result.txt")
-sw=$(sed -n 4p "$work/result.txt"); sp=$(sed -n 5p "$work/result.txt")
-read -r rlo rhi < <(sed -n 6p "$work/result.txt")
 flags=$(sed -n 's/^CMAKE_CXX_FLAGS_RELEASE:STRING=//p' "$(dirname "$sc")/CMakeCache.txt" 2> /dev/null || true)
 rel_sc=${sc#"$root"/}
+peer_list=$(echo $peers | sed 's/ /, /g')
+title=$(echo $peers | sed 's/ \([^ ]*\)$/ and \1/; s/ /, /g; s/, and,/ and/')
+
+versions="LAMMPS $(xc_lammps_version), Debian package lammps $(dpkg-query -W -f='${Version}' lammps 2>/dev/null || echo '?'), 1 MPI rank, 1 thread."
+notes=""
+for p in $peers; do case $p in
+LIGGGHTS)
+    versions="$versions
+LIGGGHTS $(sed -n 's/^LIGGGHTS (Version \(.*\), compiled.*/\1/p' "$work/log.liggghts" | head -1), Debian package liggghts $(dpkg-query -W -f='${Version}' liggghts 2>/dev/null || echo '?'), 1 MPI rank, 1 thread."
+    notes="$notes
+LIGGGHTS: its \"Loop time of ...\" for the \`run\` of \`verification/cross_code/liggghts_hertz_chain/in.hertz_chain\`
+with \`-var every 0\` (no dump; gran model hertz, restitution 1 and friction 0: the same law, as
+\`docs/verification/cross_code_lammps.md\` checks; LAMMPS-derived, so it includes the same kinds of overhead)." ;;
+Yade)
+    versions="$versions
+Yade, Debian package yade $(dpkg-query -W -f='${Version}' yade 2>/dev/null || echo '?'), 1 OpenMP thread (its default)."
+    notes="$notes
+Yade: the wall time of \`O.run($steps, True)\` alone (time.perf_counter around it inside
+\`verification/cross_code/yade_hertz_chain/hertz_chain.py\` run with EVERY = 0: no PyRunner, no dump; start-up,
+imports and scene setup excluded): its C++ engine loop (collider, InteractionLoop with the Hertz-Mindlin law,
+NewtonIntegrator, all with the bookkeeping of a general 3-D code) for the same chain and law." ;;
+esac; done
+for p in $skipped; do case $p in
+LIGGGHTS) notes="$notes
+LIGGGHTS: not run (\`liggghts\` not on PATH; \`verification/cross_code/lammps_hertz_chain/run.sh\` installs it)." ;;
+Yade) notes="$notes
+Yade: not run (\`yade\` not on PATH; \`verification/cross_code/lammps_hertz_chain/run.sh\` installs it)." ;;
+esac; done
 
 {
 cat << EOF
 <!-- generated by verification/cross_code/peers_bench.sh; do not edit -->
-# Throughput: shockchain vs LAMMPS on the Hertz chain
+# Throughput: shockchain vs $title on the Hertz chain
 
-Generated by \`verification/cross_code/peers_bench.sh\` on $(date -u +%Y-%m-%d) ($reps interleaved repetitions each).
-Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(uname -sr); pinned with \`${pin:-(taskset unavailable: not pinned)}\`;
+Generated by \`verification/cross_code/peers_bench.sh\` on $(date -u +%Y-%m-%d) ($reps interleaved repetitions each:
+$peer_list, shockchain, in turn).
+Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(uname -sr); each run pinned with \`${pin:-(taskset unavailable: not pinned)}\`;
 load average before / after: $load0 / $load1 (the machine is shared: numbers taken under load are noisier).
-LAMMPS $(xc_lammps_version), Debian package lammps $(dpkg-query -W -f='${Version}' lammps 2>/dev/null || echo '?'), 1 MPI rank, 1 thread.
+$versions
 shockchain $(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown), \`$rel_sc\`, Release${flags:+ ($flags)}.
 
 Case: 100 spheres, Hertz only, sphere 1 at 10 m/s, free ends, dt = 2.3e-9 s, $steps steps (the scene of
 \`docs/verification/cross_code_lammps.md\`). LAMMPS: its "Loop time of ..." for the \`run\` (no dump, thermo every
 10^4 steps; it includes neighbour-list checks, communication and the nve/sphere rotation update of a general
-3-D code). shockchain: \`wall_s\` of \`shockchain bench\`, the timed verlet_step loop (Hertz-only branch-free kernel).
+3-D code).$notes
+shockchain: \`wall_s\` of \`shockchain bench\` (defaults \`--loop advance --repeat 3\`: the median of 3 timed
+repetitions from the initial state in one process), the timed \`advance()\` loop (src/shockchain/chain.hpp: the
+kernels of verlet_step, Hertz-only branch-free, with the closing and opening half kicks fused and time-skewed
+tiles; the state after it is bitwise that of verlet_step; see \`shockchain bench --help\`). Each peer time is
+one run.
 
 | | repetitions | median particle-steps/s |
 |---|---|---|
-| LAMMPS loop time [s] | $lt | |
-| LAMMPS particle-steps/s | $lp | $med_l |
-| shockchain wall_s [s] | $sw | |
-| shockchain particle-steps/s | $sp | $med_s |
+$(cat "$work/rows.md")
 
-**Throughput ratio shockchain / LAMMPS (medians): $ratio** (range over all pairs of runs: $rlo .. $rhi).
+$(cat "$work/ratios.md")
 
-Commands (each repetition, LAMMPS first; in a directory holding chain.data from
+Commands (each repetition, in this order; in a directory holding chain.data from
 \`/usr/bin/python3 verification/cross_code/lammps_hertz_chain/chain_geometry.py chain.data $n\`):
 
 \`\`\`
-${pin:+$pin }lmp -in verification/cross_code/lammps_hertz_chain/in.hertz_chain -var data chain.data -var steps $steps -var every 0 -log log.lammps -screen none
+$(for p in $peers; do echo "${pin:+$pin }$(peer_cmd "$p" rel)"; done)
 ${pin:+$pin }$rel_sc bench --case hertz-chain --n $n --steps $steps --dt 2.3e-9 --json
 \`\`\`
 EOF
 } > "$frag.tmp"
 mv "$frag.tmp" "$frag"
-echo "shockchain/LAMMPS throughput ratio (median of $reps): $ratio  (LAMMPS $med_l, shockchain $med_s particle-steps/s); wrote $frag"
+echo "median particle-steps/s: $(cat "$work/medians.txt"); wrote $frag"
+cat "$work/summary.txt"

@@ -5,7 +5,10 @@
 # integrator, where x = x_n, F = F_n, v = v_{n-1/2}, and writes v_n = v_{n-1/2} + F_n dt/(2m), the velocity-
 # Verlet velocity, into a LAMMPS-style dump (id x vx fx) for ../lammps_hertz_chain/compare.py.
 # Centres as chain_geometry.py (x_i = 2^-6 + (i-1) D, exact): every initial overlap is exactly 0.
+# EVERY = 0: timing only (peers_bench.sh): no PyRunner, no dump (OUT_DUMP is not opened; pass e.g. -), exactly
+# STEPS steps; prints "yade loop time of T s for STEPS steps", T the wall time of O.run(STEPS, True) alone.
 import sys
+import time
 out = sys.argv[1]
 steps = int(sys.argv[2]) if len(sys.argv) > 2 else 100000
 every = int(sys.argv[3]) if len(sys.argv) > 3 else 100
@@ -18,7 +21,7 @@ mat = O.materials.append(FrictMat(young=70e9, poisson=0.3, density=2700, frictio
 for i in range(N):
     O.bodies.append(sphere((2.0 ** -6 + i * D, 0, 0), R, material=mat))
 O.bodies[0].state.vel = Vector3(10, 0, 0)
-f = open(out, "w")
+f = open(out, "w") if every > 0 else None
 
 
 def dump():
@@ -35,11 +38,16 @@ O.engines = [
     InsertionSortCollider([Bo1_Sphere_Aabb()]),
     InteractionLoop([Ig2_Sphere_Sphere_ScGeom()], [Ip2_FrictMat_FrictMat_MindlinPhys()],
                     [Law2_ScGeom_MindlinPhys_Mindlin()]),
-    PyRunner(iterPeriod=every, initRun=True, command="dump()"),
+] + ([PyRunner(iterPeriod=every, initRun=True, command="dump()")] if every > 0 else []) + [
     NewtonIntegrator(damping=0, gravity=(0, 0, 0)),
 ]
 O.dt = dt
-import time
+if every == 0:
+    t0 = time.perf_counter()
+    O.run(steps, True)
+    t1 = time.perf_counter()
+    print("yade loop time of %.6g s for %d steps" % (t1 - t0, O.iter))
+    sys.exit(0)
 t0 = time.time()
 O.run(steps + 1, True)
 f.close()
