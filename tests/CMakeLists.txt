@@ -63,6 +63,7 @@ endfunction()
 
 shockchain_catch_test(test_within_eps SOURCES support/test_within_eps.cpp CATEGORIES unit)
 shockchain_catch_test(test_material SOURCES test_material.cpp CATEGORIES unit)
+shockchain_catch_test(test_scalar_math SOURCES test_scalar_math.cpp CATEGORIES unit)
 shockchain_catch_test(test_elastic_hertz_eq03 SOURCES contact/test_elastic_hertz_eq03.cpp CATEGORIES unit property)
 shockchain_catch_test(test_plastic_storakers_eq05_10 SOURCES contact/test_plastic_storakers_eq05_10.cpp
   CATEGORIES unit property)

@@ -3,7 +3,7 @@
 /// The adhesion traction of Mesarovic & Johnson (2000), the second term of eq. (15) of \cite shoaib2011,
 /// and its use on the loading branches (the paper's remark after eq. (16) and in section 3).
 
-#include "shockchain/scalar.hpp"
+#include "shockchain/scalar_math.hpp"
 
 namespace shockchain::adhesion {
 
@@ -22,8 +22,7 @@ template <class S> S coefficient(const S& w, const S& E_star)
 /// \f$a\f$ the contact radius of the branch (see docs/ambiguities.md A2).
 template <class S> S force(const S& A, const S& a)
 {
-    using std::sqrt;
-    return -A * a * sqrt(a);
+    return -A * a * sqrt_rn(a);
 }
 
 /// Derivative of force() with respect to the contact radius: \f$-\tfrac32 A a^{1/2}\f$.

@@ -2,7 +2,7 @@
 /// \file
 /// Hertz elastic loading, unloading and reloading of a virgin contact, eq. (3) of \cite shoaib2011.
 
-#include "shockchain/scalar.hpp"
+#include "shockchain/scalar_math.hpp"
 
 namespace shockchain::hertz {
 
@@ -19,16 +19,14 @@ template <class S> S force(const S& E_star, const S& R0, const S& h)
 /// Hertz contact radius \f$a = \sqrt{R_0 h}\f$ [m] (Johnson 1985, eq. 4.23; used with eq. (3)).
 template <class S> S contact_radius(const S& R0, const S& h)
 {
-    using std::sqrt;
-    return sqrt(R0 * h);
+    return sqrt_rn(R0 * h);
 }
 
 /// Hertz contact stiffness, the derivative of eq. (3):
 /// \f[ \frac{dF_e}{dh} = 2 E^* \sqrt{R_0 h} = 2E^* a \f]
 template <class S> S stiffness(const S& E_star, const S& R0, const S& h)
 {
-    using std::sqrt;
-    return S(2) * E_star * sqrt(R0 * h);
+    return S(2) * E_star * sqrt_rn(R0 * h);
 }
 
 /// Elastic energy stored at overlap \p h, the integral of eq. (3):

@@ -130,8 +130,7 @@ namespace detail {
 /// reference form is hertz::force(); the two differ by rounding only, tested).
 template <class S> S hertz_force_c(const S& c, const S& h)
 {
-    using std::sqrt;
-    return c * h * sqrt(h);
+    return c * h * sqrt_rn(h);
 }
 template <class S> S elastic_force(const ContactLaw<S>& law, const S& h)
 {
@@ -162,24 +161,26 @@ template <class S> S plastic_force(const ContactLaw<S>& law, const S& h, const S
 template <bool WithStiffness = false, class S>
 S update(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S* k_rep = nullptr)
 {
-    using std::sqrt;
+    // Comparisons through lt()/gt()/ge()/positive() (the raw __float128 for float128) and square roots
+    // through sqrt_rn() (the same correctly rounded value): identical results, fewer classifications.
     S F;
+    const bool loaded = positive(h);
     if (law.p.model == ContactModel::hertz) {
-        c.regime = h > S(0) ? Regime::elastic : Regime::separated;
-        F = h > S(0) ? detail::elastic_force(law, h) : S(0);
-        if constexpr (WithStiffness) *k_rep = h > S(0) ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
+        c.regime = loaded ? Regime::elastic : Regime::separated;
+        F = loaded ? detail::elastic_force(law, h) : S(0);
+        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
     } else if (law.p.model == ContactModel::plastic_linear) {
-        c.regime = h > S(0) ? Regime::plastic : Regime::separated;
-        F = h > S(0) ? detail::plastic_force(law, h, storakers::contact_radius(law.p.c2, law.p.R0, h)) : S(0);
-        if constexpr (WithStiffness) *k_rep = h > S(0) ? law.k : S(0);
-    } else if (!c.yielded && (h <= S(0) || h < law.h_y)) {  // h <= 0 also when h_y = 0 (net-force rule)
-        c.regime = h > S(0) ? Regime::elastic : Regime::separated;
-        F = h > S(0) ? detail::elastic_force(law, h) : S(0);
-        if constexpr (WithStiffness) *k_rep = h > S(0) ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
-    } else if (!c.yielded || h >= c.h0) {
+        c.regime = loaded ? Regime::plastic : Regime::separated;
+        F = loaded ? detail::plastic_force(law, h, storakers::contact_radius(law.p.c2, law.p.R0, h)) : S(0);
+        if constexpr (WithStiffness) *k_rep = loaded ? law.k : S(0);
+    } else if (!c.yielded && (le(h, S(0)) || lt(h, law.h_y))) {  // h <= 0 also when h_y = 0 (net-force rule)
+        c.regime = loaded ? Regime::elastic : Regime::separated;
+        F = loaded ? detail::elastic_force(law, h) : S(0);
+        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
+    } else if (!c.yielded || ge(h, c.h0)) {
         c.yielded = true;
         c.h0 = h;
-        c.a0 = sqrt(law.two_c2_R0 * h);
+        c.a0 = sqrt_rn(law.two_c2_R0 * h);
         c.regime = Regime::plastic;
         F = detail::plastic_force(law, h, c.a0);
         // The plastic tangent is k, but the contact may unload on the next step with 2E*a0 > k:
@@ -188,7 +189,7 @@ S update(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S* k_rep = 
     } else {
         const S delta = law.delta_per_a0 * c.a0;
         const S s = (c.h0 - h) / delta;
-        if (s >= S(1)) {
+        if (ge(s, S(1))) {
             c.regime = Regime::open;
             c.opened = true;
             F = S(0);
@@ -197,8 +198,8 @@ S update(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S* k_rep = 
             const S x = unloading::x_of_s(s);
             F = unloading::force(law.p.p0, c.a0, law.A, x, s);
             if constexpr (WithStiffness) *k_rep = unloading::stiffness_repulsive(law.p.E_star, c.a0 * x);
-            if (h < c.h_prev) c.regime = Regime::unloading;
-            else if (h > c.h_prev || c.regime == Regime::open) c.regime = Regime::reloading;
+            if (lt(h, c.h_prev)) c.regime = Regime::unloading;
+            else if (gt(h, c.h_prev) || c.regime == Regime::open) c.regime = Regime::reloading;
             else if (c.regime == Regime::plastic) c.regime = Regime::unloading;
         }
     }

@@ -5,7 +5,7 @@
 /// loading, \f$(h_0, a_0)\f$, and is reversible: reloading follows it back up to \f$h_0\f$.
 
 #include "shockchain/contact/adhesion_mesarovic_johnson_eq15.hpp"
-#include "shockchain/scalar.hpp"
+#include "shockchain/scalar_math.hpp"
 
 #include <boost/math/special_functions/beta.hpp>
 
@@ -45,8 +45,7 @@ template <class S> S s_of_h(const S& h0, const S& delta, const S& h)
 /// \f$x = a/a_0\f$ in closed form from eqs. (13)-(14): \f$x = \sqrt{(1-s)(1+s)}\f$, \f$s = (h_0-h)/\delta\f$.
 template <class S> S x_of_s(const S& s)
 {
-    using std::sqrt;
-    return sqrt((S(1) - s) * (S(1) + s));
+    return sqrt_rn((S(1) - s) * (S(1) + s));
 }
 
 /// Contact radius on the unloading branch, eqs. (13)-(14) solved for \f$a\f$:
@@ -70,22 +69,28 @@ template <class S> S theta(const S& x, const S& s)
 /// \f$s = \sqrt{1-x^2}\f$ (\f$\arcsin x\f$ as theta()). For small \f$x\f$ the difference cancels, so its series
 /// \f$g = \sum_{n\ge0} \frac{2\,C_n}{2n+3} x^{2n+3}\f$, \f$C_n = \binom{2n}{n}4^{-n}\f$, is summed to the
 /// precision of \p S (from \f$g'(x) = 2x^2/\sqrt{1-x^2}\f$).
+///
+/// For mp50, \f$\arcsin x\f$ is atan2_q1() (within \f$u(1 + 2^{-25})\f$ of \f$\operatorname{atan2}(x, s)\f$,
+/// inside the \f$2u\f$ of theta() that the rounding bound of this bracket assumes) instead of theta(),
+/// whose Boost `atan2` takes about half the time of an mp50 run; every other type calls theta().
 template <class S> S g_bracket(const S& x, const S& s)
 {
     using std::abs;
-    if (x * x < S(1) / S(16)) {
-        const S x2 = x * x;
+    static const S sixteenth = S(1) / S(16);
+    const S x2 = x * x;
+    if (lt(x2, sixteenth)) {
         S c = S(1), p = x2 * x, sum = S(0);
         for (int n = 0; n < 400; ++n) {
             const S term = S(2) * c * p / S(2 * n + 3);
             sum += term;
-            if (abs(term) <= eps<S>() * sum) break;
+            if (le(abs(term), eps<S>() * sum)) break;
             c *= S(2 * n + 1) / S(2 * n + 2);
             p *= x2;
         }
         return sum;
     }
-    return theta(x, s) - x * s;
+    if constexpr (std::is_same_v<S, mp50>) return atan2_q1(x, s) - x * s;
+    else return theta(x, s) - x * s;
 }
 
 /// Repulsive part of the unloading force, the first term of eq. (15):
