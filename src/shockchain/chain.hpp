@@ -206,9 +206,10 @@ struct AdvanceTiling {
 /// - the closing half kick (17) of one step and the opening half kick of the next are done in one loop
 ///   (as two separate additions, \f$v \leftarrow (v + \bar F\,\Delta t/2m) + \bar F\,\Delta t/2m\f$);
 /// - time skewing: step \f$t\f$ of a sweep runs on particles \f$[p - 2t, p + w - 2t)\f$ of tile \f$p\f$. Step \f$t\f$ at
-///   particle \f$i\f$ reads \f$u_{i\pm1}\f$ and \f$\bar F_i\f$ of step \f$t-1\f$, which step \f$t-1\f$ has finished once it has
-///   passed \f$i + 1\f$; the lag of 2 per step keeps every read of step \f$t-1\f$'s values ahead of step \f$t\f$'s
-///   overwrites. A sweep of \p tiling.steps steps then streams the chain through memory once, not once per
+///   particle \f$i\f$ reads \f$\bar F_i\f$ of step \f$t-1\f$, which step \f$t-1\f$ has finished once it has passed
+///   \f$i + 1\f$, and \f$u_{i-1}\f$, \f$f_{i-1}\f$ of its own step, which step \f$t+1\f$ overwrites only after passing
+///   \f$i - 1\f$. A lag of 1 per step would meet both; 2 leaves a margin (tests/chain/test_chain_advance.cpp
+///   fails without the lag). A sweep of \p tiling.steps steps then streams the chain through memory once, not once per
 ///   step, which keeps the throughput per particle flat up to \f$N = 10^6\f$.
 /// The caller makes no change to the state between the steps (shockchain run switches the hydraulic
 /// force and samples diagnostics per step, so it uses verlet_step()).
