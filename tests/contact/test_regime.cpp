@@ -4,7 +4,8 @@
 /// paper's section 3 sequence (reload past h0 reactivates eq. (8)).
 ///
 /// Error-bound convention: see tests/test_material.cpp (u = eps/2 per correctly rounded operation;
-/// library atan2 within 1 ulp = 2 u). Bounds used repeatedly:
+/// the library atan2 within bounds::atan2_u: 1 ulp = 2 u, 3 u for float128; at (1, 0) exactly the rounded
+/// pi/2, tested in test_unloading_mesarovic_johnson_eq11_16.cpp). Bounds used repeatedly:
 /// - eq. (3) as the law computes it, c h sqrt(h) with c = (4/3) E* sqrt(R0): 4/3, E*, sqrt(R0), the product
 ///   (4 u), then c h, sqrt(h), the product (3 u): 7 u.
 /// - eq. (8), k h with k = 6 pi c2 sigma_y R0 (pi, 6 pi, three products: 5 u): 6 u.
@@ -146,7 +147,7 @@ TEMPLATE_LIST_TEST_CASE("unloading force at h0 equals the plastic force", "[prop
                 const S scale = abs(pl.rep) + abs(pl.ad);
                 INFO(pair_name(type) << ", adhesion " << adh << ", h0 = " << h0_text);
                 // Eq. (15) at s = 0 exactly: x = 1, so a = a0 and the adhesive terms are bit-identical. The
-                // repulsive 2 p0 a0^2 g(1, 0) (g = atan2(1, 0) = pi/2: 2 u; three products: 3 u) against k h0
+                // repulsive 2 p0 a0^2 g(1, 0) (g = atan2(1, 0) = pi/2 rounded: u, 2 u allowed; three products: 3 u) against k h0
                 // (6 u) through the identity pi p0 a0^2 = k h0: a0 = sqrt(2 c^2 R0 h0) (2 u, squared: 4 u), p0 =
                 // 3 sigma_y (u). Two sums (2 u of the scale). 18 u = 9 eps of |rep| + |ad|.
                 const S F_u0 = unloading::force(law.p.p0, c.a0, law.A, S(1), S(0));

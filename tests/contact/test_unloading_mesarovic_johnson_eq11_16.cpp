@@ -3,8 +3,9 @@
 /// eq. (15) and of its integral, and the recovered indentation.
 ///
 /// Error-bound convention: see tests/test_material.cpp (u = eps/2 per correctly rounded operation;
-/// library atan2 and pow are allowed 1 ulp = 2 u, Boost's incomplete beta 10 ulp = 20 u, which is
-/// Boost.Math's documented order for ibeta with small parameters).
+/// pow is allowed 1 ulp = 2 u, the library atan2 bounds::atan2_u (2 u; 3 u for float128's libquadmath,
+/// tested below), Boost's incomplete beta 10 ulp = 20 u, which is Boost.Math's documented order for ibeta
+/// with small parameters).
 ///
 /// On the branch the exact input is s = (h0 - h)/delta; x = a/a0 is rounded from it by x_of_s(): relative
 /// error xi <= 2.5 u (1 - s and 1 + s: u each, their product: u, halved by the sqrt; the sqrt: u). The tests
@@ -21,6 +22,9 @@
 
 #include <boost/math/quadrature/tanh_sinh.hpp>
 #include <boost/math/special_functions/gamma.hpp>
+
+#include <algorithm>
+#include <random>
 
 using namespace shockchain;
 using namespace shockchain::test;
@@ -85,6 +89,48 @@ TEMPLATE_LIST_TEST_CASE("eq (15) equals F0 times eq (16)", "[property]", Scalars
     }
 }
 
+TEMPLATE_LIST_TEST_CASE("the library atan2 is within bounds::atan2_u of atan2 at 100 digits", "[unit]", Scalars)
+{
+    // The premise of bounds::g_u and bounds::I_u: theta() (the library atan2 of S) within atan2_u<S>() u of
+    // atan2 of the same inputs at 100 digits. Sample (fixed seed): 4000 branch pairs (x_of_s(s), s) and 2000
+    // arbitrary pairs in [0, 1]^2, each coordinate from two uniform doubles (more bits than one), plus the
+    // worst float128 point of 1e5 such draws (2.36 u for libquadmath, above the 2 u of 1 ulp).
+    using S = TestType;
+    const double k = bounds::atan2_u<S>();
+    const Ref u = to_ref(eps<S>()) / 2;
+    std::mt19937_64 gen(20261214);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const auto draw = [&] {
+        const S r = S(U(gen)) + S(U(gen)) * lit<S>("1e-16");
+        return r > S(1) ? S(1) : r;
+    };
+    double worst = 0;
+    S wx = S(0), ws = S(0);
+    const auto measure = [&](const S& x, const S& s) {
+        const Ref ex = atan2(to_ref(x), to_ref(s));
+        if (ex == 0) return;
+        const double e = to_double(abs((to_ref(unloading::theta(x, s)) - ex) / ex) / u);
+        if (e > worst) {
+            worst = e;
+            wx = x;
+            ws = s;
+        }
+    };
+    for (int i = 0; i < 4000; ++i) {
+        const S s = draw();
+        measure(unloading::x_of_s(s), s);
+    }
+    for (int i = 0; i < 2000; ++i) {
+        const S x = draw();
+        measure(x, draw());
+    }
+    measure(lit<S>("0.584592479284020694052514954819343984"), lit<S>("0.971442061582619262428949900314321116"));
+    INFO("worst " << worst << " u at x = " << str(wx) << ", s = " << str(ws) << "; allowance " << k << " u");
+    CHECK(worst <= k);
+    // pi/2 at (1, 0) is the correctly rounded pi/2 (bounds of the s = 0 end use u there)
+    CHECK(unloading::theta(S(1), S(0)) == pi<S>() / S(2));
+}
+
 TEMPLATE_LIST_TEST_CASE("g bracket of eq (15) equals arcsin x - x sqrt(1 - x^2) at 100 digits", "[unit]", Scalars)
 {
     using S = TestType;
@@ -94,7 +140,7 @@ TEMPLATE_LIST_TEST_CASE("g bracket of eq (15) equals arcsin x - x sqrt(1 - x^2) 
         // bounds::g_u: series in x (x^2 < 1/16): x's error xi (2.5 u) times the condition x g'/g = 2x^3/(s g)
         // (3 for small x); term n carries (4n + 4) u (its recurrences), weighted by x^(2n) <= 16^-n: 4.3 u;
         // recursive summation of N terms: N u; truncation: eps/15 = 0.13 u. Closed form atan2(x, s) - x s:
-        // dg/dx = s - s = 0 at x^2 + s^2 = 1, so xi cancels at first order; atan2 (2 u of theta), x s (u of
+        // dg/dx = s - s = 0 at x^2 + s^2 = 1, so xi cancels at first order; atan2 (atan2_u of theta), x s (u of
         // x s), the difference (u of g), relative to g: the cancellation of the closed form, 47 at x = 1/4,
         // 1.5 at x = 1.
         const double k_u = bounds::g_u(x, sr);
@@ -115,7 +161,7 @@ TEMPLATE_LIST_TEST_CASE("energy bracket equals x - sqrt(1 - x^2) arcsin x - x^3/
         // small x, 6 at x^2 = 1/2); term n carries (4n + 7) u, weighted by x^(2n) <= 2^-n: 11 u; summation
         // N u; truncation: the tail after |term| <= eps sum is at most term x^2/(1 - x^2) <= eps sum = 2 u.
         // Closed form x - s atan2(x, s) - x^3/3: dI/dx = 1 - s^2 - x^2 = 0, so xi cancels at first order;
-        // atan2 (2 u of s theta), s theta (u), x^3/3 (3 u of x^3/3), two differences (u of |x - s theta|
+        // atan2 (atan2_u of s theta), s theta (u), x^3/3 (3 u of x^3/3), two differences (u of |x - s theta|
         // and of I).
         const double k_u = bounds::I_u(x, sr);
         INFO("s = " << s_text << ", x = " << to_double(x) << ", bound " << k_u / 2 << " eps");

@@ -12,8 +12,17 @@
 #include <boost/math/special_functions/gamma.hpp>
 
 #include <cmath>
+#include <type_traits>
 
 namespace shockchain::test::bounds {
+
+/// Allowance for the library's \f$\operatorname{atan2}\f$ (\f$\theta\f$ of unloading::theta()), in units of u:
+/// 1 ulp = 2 u for double and long double (glibc) and for mp50 (atan2_q1(), within \f$u(1+2^{-25})\f$);
+/// 3 u for float128, whose libquadmath atan2q is not within 1 ulp: 2.42 u measured against 100 digits
+/// in 3e5 random first-quadrant points. The premise is itself tested ("the library atan2 is within
+/// bounds::atan2_u", tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp, with the worst point
+/// found).
+template <class S> double atan2_u() { return std::is_same_v<S, float128> ? 3.0 : 2.0; }
 
 /// Upper bound on the number of series terms summed before |term| <= eps sum (term ratio <= x^2).
 template <class S> double series_terms(const S& x)
@@ -31,9 +40,9 @@ template <class S> double g_u(const S& x, const Ref& s)
         // x^(2n) <= 16^-n: 4.3 u; recursive summation: one u per term; truncation eps/15 = 0.13 u.
         return 2.5 * to_double(2 * X * X * X / (s * g)) + 4.3 + series_terms(x) + 0.13;
     }
-    // atan2(x, s) - x s: dg/dx = s - s = 0 on x^2 + s^2 = 1 (xi cancels at first order); atan2 (2 u of
-    // theta), the product (u of x s), the difference (u of g).
-    return to_double((2 * th + X * s + g) / g);
+    // atan2(x, s) - x s: dg/dx = s - s = 0 on x^2 + s^2 = 1 (xi cancels at first order); atan2
+    // (atan2_u of theta), the product (u of x s), the difference (u of g).
+    return to_double((atan2_u<S>() * th + X * s + g) / g);
 }
 
 /// I(x) = x - s asin x - x^3/3, as energy_bracket().
@@ -45,9 +54,9 @@ template <class S> double I_u(const S& x, const Ref& s)
         // x^(2n) <= 2^-n: 11 u; summation: one u per term; truncation: at most eps sum = 2 u.
         return 2.5 * to_double(X * X * g / (s * I)) + 11 + series_terms(x) + 2;
     }
-    // x - s atan2(x, s) - x^3/3: dI/dx = 1 - s^2 - x^2 = 0 (xi cancels); atan2 (2 u of s theta), the
-    // product (u), x^3/3 (3 u of it), two differences (u of |x - s theta| and of I).
-    return to_double((3 * s * th + X * X * X + abs(X - s * th) + I) / I);
+    // x - s atan2(x, s) - x^3/3: dI/dx = 1 - s^2 - x^2 = 0 (xi cancels); atan2 (atan2_u of s theta),
+    // the product (u), x^3/3 (3 u of it), two differences (u of |x - s theta| and of I).
+    return to_double(((atan2_u<S>() + 1) * s * th + X * X * X + abs(X - s * th) + I) / I);
 }
 
 /// The complete beta B(7/4, 1/2) = G(7/4) G(1/2) / G(9/4) in Ref.

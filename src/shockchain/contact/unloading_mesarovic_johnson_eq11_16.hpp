@@ -59,20 +59,22 @@ template <class S> S contact_radius(const S& h0, const S& a0, const S& p0, const
 /// On the branch \f$s = (h_0-h)/\delta\f$ is the primary quantity and \f$x\f$ is rounded from it by
 /// x_of_s(). \f$\arcsin x\f$ would amplify that rounding by \f$x/s\f$ as \f$h \to h_0\f$ (a relative force
 /// error up to \f$\sqrt{\epsilon}\f$ at the start of unloading); atan2 is well conditioned in both arguments.
+/// For mp50 it is atan2_q1() (within \f$u(1 + 2^{-25})\f$): Boost's generic `atan2` takes about half the time
+/// of an mp50 run and is off by up to 7 u (tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp).
 template <class S> S theta(const S& x, const S& s)
 {
-    using std::atan2;
-    return atan2(x, s);
+    if constexpr (std::is_same_v<S, mp50>) {
+        return atan2_q1(x, s);
+    } else {
+        using std::atan2;
+        return atan2(x, s);
+    }
 }
 
 /// \f$g(x) = \arcsin x - x\sqrt{1-x^2}\f$, the bracket of eqs. (15)-(16), given \f$x\f$ and
 /// \f$s = \sqrt{1-x^2}\f$ (\f$\arcsin x\f$ as theta()). For small \f$x\f$ the difference cancels, so its series
 /// \f$g = \sum_{n\ge0} \frac{2\,C_n}{2n+3} x^{2n+3}\f$, \f$C_n = \binom{2n}{n}4^{-n}\f$, is summed to the
 /// precision of \p S (from \f$g'(x) = 2x^2/\sqrt{1-x^2}\f$).
-///
-/// For mp50, \f$\arcsin x\f$ is atan2_q1() (within \f$u(1 + 2^{-25})\f$ of \f$\operatorname{atan2}(x, s)\f$,
-/// inside the \f$2u\f$ of theta() that the rounding bound of this bracket assumes) instead of theta(),
-/// whose Boost `atan2` takes about half the time of an mp50 run; every other type calls theta().
 template <class S> S g_bracket(const S& x, const S& s)
 {
     using std::abs;
@@ -89,8 +91,7 @@ template <class S> S g_bracket(const S& x, const S& s)
         }
         return sum;
     }
-    if constexpr (std::is_same_v<S, mp50>) return atan2_q1(x, s) - x * s;
-    else return theta(x, s) - x * s;
+    return theta(x, s) - x * s;
 }
 
 /// Repulsive part of the unloading force, the first term of eq. (15):
