@@ -51,3 +51,7 @@ endif()
 add_test(NAME hertz_solitary_wave_speed_scales_as_force_to_one_sixth
          COMMAND ${_vpy} ${_vsrc}/analytic/solitary_wave.py $<TARGET_FILE:shockchain> ${_vbin}/solitary_wave.md)
 set_tests_properties(hertz_solitary_wave_speed_scales_as_force_to_one_sixth PROPERTIES LABELS "verification;slow" TIMEOUT 600)
+
+# The measurement behind bounds::atan2_u (by hand: `ninja -C build atan2_sweep`).
+add_executable(atan2_sweep EXCLUDE_FROM_ALL precision/atan2_sweep.cpp)
+target_link_libraries(atan2_sweep PRIVATE shockchain_core shockchain_warnings)

@@ -18,10 +18,10 @@ namespace shockchain::test::bounds {
 
 /// Allowance for the library's \f$\operatorname{atan2}\f$ (\f$\theta\f$ of unloading::theta()), in units of u:
 /// 1 ulp = 2 u for double and long double (glibc) and for mp50 (atan2_q1(), within \f$u(1+2^{-25})\f$);
-/// 3 u for float128, whose libquadmath atan2q is not within 1 ulp: 2.42 u measured against 100 digits
-/// in 3e5 random first-quadrant points. The premise is itself tested ("the library atan2 is within
-/// bounds::atan2_u", tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp, with the worst point
-/// found).
+/// 3 u for float128, whose libquadmath atan2q is not within 1 ulp: 2.38 u worst against 100 digits in
+/// 3e5 random first-quadrant points (`build/verification/atan2_sweep 300000`,
+/// verification/precision/atan2_sweep.cpp). The premise is itself tested ("the library atan2 is within
+/// bounds::atan2_u", tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp, with a worst point found).
 template <class S> double atan2_u() { return std::is_same_v<S, float128> ? 3.0 : 2.0; }
 
 /// Upper bound on the number of series terms summed before |term| <= eps sum (term ratio <= x^2).

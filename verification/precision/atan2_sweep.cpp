@@ -1,0 +1,55 @@
+/// \file
+/// The measurement behind bounds::atan2_u (tests/support/bounds.hpp): the largest relative error of
+/// unloading::theta() (the library atan2 of each scalar type; atan2_q1() for mp50) against atan2 at 100
+/// digits of the same inputs, over N random first-quadrant points from a fixed seed: two thirds on the
+/// unit circle (x = x_of_s(s), the unloading branch), one third arbitrary (x, s), each coordinate from two
+/// uniform doubles. Prints the worst error in u = eps/2 and its point, per type.
+/// Build and run: `ninja -C build atan2_sweep && build/verification/atan2_sweep 300000` (about a minute
+/// per 10^5 points for float128 and mp50, whose 100-digit reference dominates).
+#include "shockchain/contact/unloading_mesarovic_johnson_eq11_16.hpp"
+
+#include <boost/multiprecision/cpp_bin_float.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+#include <string>
+
+using namespace shockchain;
+using Ref = mp::number<mp::cpp_bin_float<100>, mp::et_off>;
+
+template <class S> void sweep(long n)
+{
+    std::mt19937_64 gen(12345);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const auto draw = [&] {
+        const S r = S(U(gen)) + S(U(gen)) * lit<S>("1e-17");
+        return r > S(1) ? S(1) : r;
+    };
+    const Ref u = Ref(eps<S>()) / 2;
+    double worst = 0;
+    S wx = S(0), ws = S(0);
+    for (long i = 0; i < n; ++i) {
+        const S s = draw();
+        const S x = i % 3 == 1 ? draw() : unloading::x_of_s(s);
+        const Ref ex = atan2(Ref(x), Ref(s));
+        if (ex == 0) continue;
+        const double e = static_cast<double>(abs((Ref(unloading::theta(x, s)) - ex) / ex) / u);
+        if (e > worst) {
+            worst = e;
+            wx = x;
+            ws = s;
+        }
+    }
+    std::printf("%-12s worst %.3f u at x = %s, s = %s (%ld points)\n", std::string(precision_name<S>()).c_str(),
+                worst, Ref(wx).str(40).c_str(), Ref(ws).str(40).c_str(), n);
+}
+
+int main(int argc, char** argv)
+{
+    const long n = argc > 1 ? std::atol(argv[1]) : 100000;
+    sweep<double>(n);
+    sweep<long double>(n);
+    sweep<float128>(n);
+    sweep<mp50>(n);
+}
