@@ -89,6 +89,51 @@ template <class S> void refresh_regimes(const ChainModel<S>& md, ChainState<S>& 
 }
 
 namespace detail {
+/// The particle contacts \f$j \in [lo, hi)\f$ of the general law (not the Hertz fast path), in blocks;
+/// see particle_contact_forces().
+template <bool Monitor, bool Adhesion, class S>
+void general_law_block(const ContactLaw<S>& pp, ChainState<S>& st, std::size_t lo, std::size_t hi)
+{
+    constexpr std::size_t block = 256;
+    // Plastic contacts: overlap, index; a0, force, stiffness. Unloading ones: overlap, h0, a0, index; s, x, force, stiffness.
+    S hp[block], a0p[block], fp[block], kp[block];
+    S hu[block], h0u[block], a0u[block], su[block], xu[block], fu[block], ku[block];
+    std::uint32_t jp[block], ju[block];
+    for (std::size_t b = lo; b < hi; b += block) {
+        const std::size_t e = std::min(hi, b + block);
+        std::size_t mp = 0, mu = 0;
+        for (std::size_t j = b; j < e; ++j) {
+            const S h = st.u[j - 1] - st.u[j];
+            ContactHistory<S>& c = st.hist[j];
+            const Pending p = update_deferred<Monitor>(pp, c, h, st.f[j], &st.k_rep[j]);
+            // Append j to its list without a branch: write the slot, advance the count if it belongs there.
+            hp[mp] = h;
+            jp[mp] = static_cast<std::uint32_t>(j);
+            mp += p == Pending::plastic;
+            hu[mu] = h;
+            h0u[mu] = c.h0;
+            a0u[mu] = c.a0;
+            ju[mu] = static_cast<std::uint32_t>(j);
+            mu += p == Pending::unloading;
+        }
+        for (std::size_t k = 0; k < mp; ++k) plastic_values<Adhesion>(pp, hp[k], a0p[k], fp[k], kp[k]);
+        for (std::size_t k = 0; k < mu; ++k)
+            unloading_values<Adhesion>(pp, hu[k], h0u[k], a0u[k], su[k], xu[k], fu[k], ku[k]);
+        for (std::size_t k = 0; k < mp; ++k) {
+            const std::size_t j = jp[k];
+            st.hist[j].a0 = a0p[k];
+            st.f[j] = fp[k];
+            if constexpr (Monitor) st.k_rep[j] = kp[k];
+        }
+        for (std::size_t k = 0; k < mu; ++k) {
+            const std::size_t j = ju[k];
+            st.f[j] = fu[k];
+            if constexpr (Monitor) st.k_rep[j] = ku[k];
+            if (needs_fixup(su[k], xu[k])) unloading_fixup<Monitor>(pp, st.hist[j], su[k], xu[k], st.f[j], &st.k_rep[j]);
+        }
+    }
+}
+
 /// Forces of the particle contacts \f$j \in [lo, hi)\f$, \f$1 \le lo\f$, \f$hi \le N\f$ (eq. (3) on the Hertz fast
 /// path, update() otherwise), with \p Monitor also their repulsive stiffness.
 template <bool Monitor, class S>
@@ -108,8 +153,13 @@ void particle_contact_forces(const ChainModel<S>& md, ChainState<S>& st, std::si
             if constexpr (Monitor) st.k_rep[j] = two_E * sqrt(R0 * hp);  // hertz::stiffness
         }
     } else {
-        for (std::size_t j = lo; j < hi; ++j)
-            st.f[j] = update<Monitor>(pp, st.hist[j], st.u[j - 1] - st.u[j], &st.k_rep[j]);
+        // update() in three passes over blocks of contacts: the branches and the history one contact at a
+        // time (update_deferred), then the branch of eq. (15) for the block's yielded contacts below h0
+        // (most contacts of a compacted chain) in one loop without branches, which vectorises for double
+        // (unloading_values), then the few that opened or take the series (unloading_fixup). The same
+        // operations on the same values as update(), so the same bits (tests/chain/test_chain_kernel.cpp).
+        if (pp.p.adhesion) general_law_block<Monitor, true>(pp, st, lo, hi);
+        else general_law_block<Monitor, false>(pp, st, lo, hi);
     }
 }
 

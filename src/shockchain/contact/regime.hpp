@@ -146,6 +146,107 @@ template <class S> S plastic_force(const ContactLaw<S>& law, const S& h, const S
 }
 } // namespace detail
 
+namespace detail {
+/// What update_deferred() has left to evaluate.
+enum class Pending : std::uint8_t {
+    none,       ///< nothing: the force is set
+    plastic,    ///< the plastic branch: \f$a_0\f$, the force and the stiffness by plastic_values()
+    unloading,  ///< the branch of eq. (15): unloading_values(), then unloading_fixup() if needs_fixup()
+};
+
+/// update() without its square roots, divisions and arctangent on the plastic and unloading branches:
+/// the regime, the labels and \f$h_0\f$ are set (selects, not branches: whether a contact of a vibrating
+/// chain rises or falls, yields or unloads, is a coin toss for the branch predictor), and the rest is
+/// left to plastic_values() or unloading_values(). The chain kernel runs those for a block of contacts at
+/// a time, where they vectorise; update() for one. Every other branch (virgin elastic, the Hertz and
+/// linear models) is evaluated here. Comparisons through lt()/gt()/ge()/positive() (the raw __float128 for
+/// float128) and square roots through sqrt_rn() (the same correctly rounded value): identical results,
+/// fewer classifications.
+template <bool WithStiffness, class S>
+[[gnu::always_inline]] inline Pending update_deferred(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S& F,
+                                                      S* k_rep)
+{
+    Pending pending = Pending::none;
+    const bool loaded = positive(h);
+    if (law.p.model == ContactModel::hertz) {
+        c.regime = loaded ? Regime::elastic : Regime::separated;
+        F = loaded ? detail::elastic_force(law, h) : S(0);
+        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
+    } else if (law.p.model == ContactModel::plastic_linear) {
+        c.regime = loaded ? Regime::plastic : Regime::separated;
+        F = loaded ? detail::plastic_force(law, h, storakers::contact_radius(law.p.c2, law.p.R0, h)) : S(0);
+        if constexpr (WithStiffness) *k_rep = loaded ? law.k : S(0);
+    } else if (!c.yielded && (le(h, S(0)) || lt(h, law.h_y))) {  // h <= 0 also when h_y = 0 (net-force rule)
+        c.regime = loaded ? Regime::elastic : Regime::separated;
+        F = loaded ? detail::elastic_force(law, h) : S(0);
+        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
+    } else {
+        // Plastic when yielding now or at or beyond h0: h0 = h. Otherwise on eq. (15), labelled by the
+        // direction of h (unloading_fixup() relabels a contact that has opened).
+        // (& and | of bools rather than && and ||: no short-circuit jumps.)
+        const bool plastic = !c.yielded | ge(h, c.h0);
+        const Regime r = c.regime;
+        const Regime same = r == Regime::plastic ? Regime::unloading : r;
+        const Regime rose = gt(h, c.h_prev) | (r == Regime::open) ? Regime::reloading : same;
+        const Regime label = lt(h, c.h_prev) ? Regime::unloading : rose;
+        c.yielded = true;
+        c.h0 = plastic ? h : c.h0;
+        c.regime = plastic ? Regime::plastic : label;
+        pending = plastic ? Pending::plastic : Pending::unloading;
+    }
+    c.h_prev = h;
+    return pending;
+}
+
+/// The plastic branch at overlap \p h, without branches: \f$a_0\f$ by eq. (9), the force eq. (8) (with the
+/// adhesion term when \p Adhesion) and, for the stability monitor, the unloading stiffness \f$2E^*a_0\f$ the
+/// contact may switch to on the next step (it exceeds the plastic tangent \f$k\f$, so that a step at the
+/// stability limit is never taken blind).
+template <bool Adhesion, class S>
+[[gnu::always_inline]] inline void plastic_values(const ContactLaw<S>& law, const S& h, S& a0, S& F, S& k)
+{
+    a0 = sqrt_rn(law.two_c2_R0 * h);
+    F = law.k * h;  // detail::plastic_force()
+    if constexpr (Adhesion) F += adhesion::force(law.A, a0);
+    k = unloading::stiffness_repulsive(law.p.E_star, a0);
+}
+
+/// The branch of eq. (15) at overlap \p h of a contact with history \f$(h_0, a_0)\f$, without branches
+/// (a loop of it vectorises for double): \f$s = (h_0 - h)/\delta\f$, \f$x = a/a_0\f$ by eqs. (13)-(14), the force
+/// unloading::force_closed() (its adhesion term only with \p Adhesion: without, it is \f$-0\f$ and adding it
+/// changes no bit) and the repulsive stiffness \f$2E^*a\f$. needs_fixup() tells whether unloading_fixup()
+/// must correct them.
+template <bool Adhesion, class S>
+[[gnu::always_inline]] inline void unloading_values(const ContactLaw<S>& law, const S& h, const S& h0, const S& a0, S& s,
+                                                    S& x, S& F, S& k)
+{
+    s = (h0 - h) / (law.delta_per_a0 * a0);
+    x = unloading::x_of_s(s);  // NaN for s > 1: replaced by unloading_fixup()
+    F = S(2) * law.p.p0 * a0 * a0 * (unloading::theta(x, s) - x * s);  // force_closed() ...
+    if constexpr (Adhesion) F += adhesion::force(law.A, a0 * x);       // ... with its adhesion term
+    k = unloading::stiffness_repulsive(law.p.E_star, a0 * x);
+}
+
+/// Whether unloading_values() at \p s, \p x needs unloading_fixup(): \f$s \ge 1\f$ (open) or \f$x^2 < 1/16\f$
+/// (the series of g_bracket()).
+template <class S> bool needs_fixup(const S& s, const S& x) { return ge(s, S(1)) || !unloading::closed_form(x); }
+
+/// The cases unloading_values() leaves: the contact has opened (\f$s \ge 1\f$: no force, labelled open) or
+/// the bracket of eq. (15) takes its series (unloading::force()).
+template <bool WithStiffness, class S>
+void unloading_fixup(const ContactLaw<S>& law, ContactHistory<S>& c, const S& s, const S& x, S& F, S* k_rep)
+{
+    if (ge(s, S(1))) {
+        c.regime = Regime::open;
+        c.opened = true;
+        F = S(0);
+        if constexpr (WithStiffness) *k_rep = S(0);
+    } else {
+        F = unloading::force(law.p.p0, c.a0, law.A, x, s);
+    }
+}
+} // namespace detail
+
 /// Evaluate the elastoplastic law at overlap \p h and advance the history: the one transition switch.
 /// - virgin: \f$h \le 0\f$ separated; \f$h < h_y\f$ Hertz eq. (3) (+ adhesion); else yield.
 /// - yielded, \f$h \ge h_0\f$: plastic eq. (8) (+ adhesion) with the new \f$h_0 = h\f$, \f$a_0\f$ from eq. (9).
@@ -161,49 +262,23 @@ template <class S> S plastic_force(const ContactLaw<S>& law, const S& h, const S
 template <bool WithStiffness = false, class S>
 S update(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S* k_rep = nullptr)
 {
-    // Comparisons through lt()/gt()/ge()/positive() (the raw __float128 for float128) and square roots
-    // through sqrt_rn() (the same correctly rounded value): identical results, fewer classifications.
-    S F;
-    const bool loaded = positive(h);
-    if (law.p.model == ContactModel::hertz) {
-        c.regime = loaded ? Regime::elastic : Regime::separated;
-        F = loaded ? detail::elastic_force(law, h) : S(0);
-        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
-    } else if (law.p.model == ContactModel::plastic_linear) {
-        c.regime = loaded ? Regime::plastic : Regime::separated;
-        F = loaded ? detail::plastic_force(law, h, storakers::contact_radius(law.p.c2, law.p.R0, h)) : S(0);
-        if constexpr (WithStiffness) *k_rep = loaded ? law.k : S(0);
-    } else if (!c.yielded && (le(h, S(0)) || lt(h, law.h_y))) {  // h <= 0 also when h_y = 0 (net-force rule)
-        c.regime = loaded ? Regime::elastic : Regime::separated;
-        F = loaded ? detail::elastic_force(law, h) : S(0);
-        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
-    } else if (!c.yielded || ge(h, c.h0)) {
-        c.yielded = true;
-        c.h0 = h;
-        c.a0 = sqrt_rn(law.two_c2_R0 * h);
-        c.regime = Regime::plastic;
-        F = detail::plastic_force(law, h, c.a0);
-        // The plastic tangent is k, but the contact may unload on the next step with 2E*a0 > k:
-        // the monitor takes the larger, so that a step at the stability limit is never taken blind.
-        if constexpr (WithStiffness) *k_rep = unloading::stiffness_repulsive(law.p.E_star, c.a0);
-    } else {
-        const S delta = law.delta_per_a0 * c.a0;
-        const S s = (c.h0 - h) / delta;
-        if (ge(s, S(1))) {
-            c.regime = Regime::open;
-            c.opened = true;
-            F = S(0);
-            if constexpr (WithStiffness) *k_rep = S(0);
-        } else {
-            const S x = unloading::x_of_s(s);
-            F = unloading::force(law.p.p0, c.a0, law.A, x, s);
-            if constexpr (WithStiffness) *k_rep = unloading::stiffness_repulsive(law.p.E_star, c.a0 * x);
-            if (lt(h, c.h_prev)) c.regime = Regime::unloading;
-            else if (gt(h, c.h_prev) || c.regime == Regime::open) c.regime = Regime::reloading;
-            else if (c.regime == Regime::plastic) c.regime = Regime::unloading;
-        }
+    S F, k;
+    switch (detail::update_deferred<WithStiffness>(law, c, h, F, k_rep)) {
+    case detail::Pending::none: break;
+    case detail::Pending::plastic:
+        if (law.p.adhesion) detail::plastic_values<true>(law, h, c.a0, F, k);
+        else detail::plastic_values<false>(law, h, c.a0, F, k);
+        if constexpr (WithStiffness) *k_rep = k;
+        break;
+    case detail::Pending::unloading: {
+        S s, x;
+        if (law.p.adhesion) detail::unloading_values<true>(law, h, c.h0, c.a0, s, x, F, k);
+        else detail::unloading_values<false>(law, h, c.h0, c.a0, s, x, F, k);
+        if constexpr (WithStiffness) *k_rep = k;
+        if (detail::needs_fixup(s, x)) detail::unloading_fixup<WithStiffness>(law, c, s, x, F, k_rep);
+        break;
     }
-    c.h_prev = h;
+    }
     return F;
 }
 

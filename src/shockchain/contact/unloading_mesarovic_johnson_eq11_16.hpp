@@ -5,6 +5,7 @@
 /// loading, \f$(h_0, a_0)\f$, and is reversible: reloading follows it back up to \f$h_0\f$.
 
 #include "shockchain/contact/adhesion_mesarovic_johnson_eq15.hpp"
+#include "shockchain/contact/atan_unit.hpp"
 #include "shockchain/scalar_math.hpp"
 
 #include <boost/math/special_functions/beta.hpp>
@@ -43,7 +44,7 @@ template <class S> S s_of_h(const S& h0, const S& delta, const S& h)
 }
 
 /// \f$x = a/a_0\f$ in closed form from eqs. (13)-(14): \f$x = \sqrt{(1-s)(1+s)}\f$, \f$s = (h_0-h)/\delta\f$.
-template <class S> S x_of_s(const S& s)
+template <class S> [[gnu::always_inline]] inline S x_of_s(const S& s)
 {
     return sqrt_rn((S(1) - s) * (S(1) + s));
 }
@@ -61,14 +62,23 @@ template <class S> S contact_radius(const S& h0, const S& a0, const S& p0, const
 /// error up to \f$\sqrt{\epsilon}\f$ at the start of unloading); atan2 is well conditioned in both arguments.
 /// For mp50 it is atan2_q1() (within \f$u(1 + 2^{-25})\f$): Boost's generic `atan2` takes about half the time
 /// of an mp50 run and is off by up to 7 u (tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp).
-template <class S> S theta(const S& x, const S& s)
+template <class S> [[gnu::always_inline]] inline S theta(const S& x, const S& s)
 {
-    if constexpr (std::is_same_v<S, mp50>) {
+    if constexpr (std::is_same_v<S, double>) {
+        return atan_unit::atan2_unit(x, s);
+    } else if constexpr (std::is_same_v<S, mp50>) {
         return atan2_q1(x, s);
     } else {
         using std::atan2;
         return atan2(x, s);
     }
+}
+
+/// Whether g_bracket() takes its closed form at \p x (\f$x^2 \ge 1/16\f$) rather than its series.
+template <class S> bool closed_form(const S& x)
+{
+    static const S sixteenth = S(1) / S(16);
+    return !lt(x * x, sixteenth);
 }
 
 /// \f$g(x) = \arcsin x - x\sqrt{1-x^2}\f$, the bracket of eqs. (15)-(16), given \f$x\f$ and
@@ -78,9 +88,8 @@ template <class S> S theta(const S& x, const S& s)
 template <class S> S g_bracket(const S& x, const S& s)
 {
     using std::abs;
-    static const S sixteenth = S(1) / S(16);
-    const S x2 = x * x;
-    if (lt(x2, sixteenth)) {
+    if (!closed_form(x)) {
+        const S x2 = x * x;
         S c = S(1), p = x2 * x, sum = S(0);
         for (int n = 0; n < 400; ++n) {
             const S term = S(2) * c * p / S(2 * n + 3);
@@ -100,6 +109,13 @@ template <class S> S g_bracket(const S& x, const S& s)
 template <class S> S force_repulsive(const S& p0, const S& a0, const S& x, const S& s)
 {
     return S(2) * p0 * a0 * a0 * g_bracket(x, s);
+}
+
+/// force() where g_bracket() takes its closed form (closed_form(x)): the same operations with no branch,
+/// so that a loop over contacts vectorises (theta() is branch-free for double).
+template <class S> S force_closed(const S& p0, const S& a0, const S& A, const S& x, const S& s)
+{
+    return S(2) * p0 * a0 * a0 * (theta(x, s) - x * s) + adhesion::force(A, a0 * x);
 }
 
 /// Unloading force with adhesion, eq. (15):
