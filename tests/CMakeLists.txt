@@ -69,11 +69,13 @@ shockchain_catch_test(test_plastic_storakers_eq05_10 SOURCES contact/test_plasti
   CATEGORIES unit property)
 shockchain_catch_test(test_unloading_mesarovic_johnson_eq11_16
   SOURCES contact/test_unloading_mesarovic_johnson_eq11_16.cpp CATEGORIES unit property)
+shockchain_catch_test(test_atan_unit SOURCES contact/test_atan_unit.cpp CATEGORIES unit)
 shockchain_catch_test(test_regime SOURCES contact/test_regime.cpp CATEGORIES unit property)
 shockchain_catch_test(test_regime_stiffness SOURCES contact/test_regime_stiffness.cpp CATEGORIES unit property)
 shockchain_catch_test(test_regime_energy SOURCES contact/test_regime_energy.cpp LIBS GSL::gsl CATEGORIES property)
 shockchain_catch_test(test_precision_ladder SOURCES test_precision_ladder.cpp CATEGORIES precision)
 shockchain_catch_test(test_scene_law SOURCES test_scene_law.cpp LIBS shockchain_lib CATEGORIES unit)
+shockchain_catch_test(test_chain_kernel SOURCES chain/test_chain_kernel.cpp CATEGORIES unit property)
 
 # CLI tests: shell scripts that run the built binary.
 find_program(SHOCKCHAIN_BASH bash REQUIRED)

@@ -55,3 +55,9 @@ set_tests_properties(hertz_solitary_wave_speed_scales_as_force_to_one_sixth PROP
 # The measurement behind bounds::atan2_u (by hand: `ninja -C build atan2_sweep`).
 add_executable(atan2_sweep EXCLUDE_FROM_ALL precision/atan2_sweep.cpp)
 target_link_libraries(atan2_sweep PRIVATE shockchain_core shockchain_warnings)
+
+# Dense accuracy sweep of the double atan2 of eq. (15), atan_unit::atan2_unit (about 1 min; by hand:
+# `ninja -C build atan_unit_sweep && build/verification/atan_unit_sweep`); tests/contact/test_atan_unit.cpp
+# is its short deterministic version.
+add_executable(atan_unit_sweep EXCLUDE_FROM_ALL precision/atan_unit_sweep.cpp)
+target_link_libraries(atan_unit_sweep PRIVATE shockchain_core shockchain_warnings)

@@ -209,6 +209,31 @@ TEMPLATE_LIST_TEST_CASE("eq (15) equals its closed form at 100 digits", "[unit]"
     }
 }
 
+TEMPLATE_LIST_TEST_CASE("force_closed is force, bit for bit, where the bracket takes its closed form", "[unit]", Scalars)
+{
+    // The chain kernel evaluates eq. (15) by force_repulsive_closed() (+ the adhesion term) for every contact
+    // with x^2 >= 1/16 and by force() otherwise: the same operations, so the same bits (no tolerance).
+    using S = TestType;
+    const Branch<S> b;
+    int closed = 0, series = 0;
+    for (const char* s_text : s_grid) {
+        const S s = lit<S>(s_text), x = unloading::x_of_s(s);
+        INFO("s = " << s_text);
+        if (!unloading::closed_form(x)) {
+            ++series;
+            continue;
+        }
+        ++closed;
+        CHECK(unloading::force_closed(b.p0, b.a0, b.A, x, s) == unloading::force(b.p0, b.a0, b.A, x, s));
+        CHECK(unloading::force_repulsive_closed(b.p0, b.a0, x, s) == unloading::force_repulsive(b.p0, b.a0, x, s));
+    }
+    // the grid reaches both sides of the switch (x^2 = 1/16 at s = sqrt(15)/4 = 0.968)
+    CHECK(closed > 0);
+    CHECK(series > 0);
+    CHECK(unloading::closed_form(S(1) / S(4)));
+    CHECK(!unloading::closed_form(S(1) / S(4) - eps<S>()));
+}
+
 TEMPLATE_LIST_TEST_CASE("recovered indentation of eq (14) equals its closed form at 100 digits", "[unit]", Scalars)
 {
     using S = TestType;

@@ -17,7 +17,8 @@
 namespace shockchain::test::bounds {
 
 /// Allowance for the library's \f$\operatorname{atan2}\f$ (\f$\theta\f$ of unloading::theta()), in units of u:
-/// 1 ulp = 2 u for double and long double (glibc) and for mp50 (atan2_q1(), within \f$u(1+2^{-25})\f$);
+/// 1 ulp = 2 u for double (atan_unit::atan2_unit(), within 0.91 ulp: tests/contact/test_atan_unit.cpp),
+/// long double (glibc) and mp50 (atan2_q1(), within \f$u(1+2^{-25})\f$);
 /// 3 u for float128, whose libquadmath atan2q is not within 1 ulp: 2.38 u worst against 100 digits in
 /// 3e5 random first-quadrant points (`build/verification/atan2_sweep 300000`,
 /// verification/precision/atan2_sweep.cpp). The premise is itself tested ("the library atan2 is within

@@ -222,8 +222,8 @@ template <bool Adhesion, class S>
 {
     s = (h0 - h) / (law.delta_per_a0 * a0);
     x = unloading::x_of_s(s);  // NaN for s > 1: replaced by unloading_fixup()
-    F = S(2) * law.p.p0 * a0 * a0 * (unloading::theta(x, s) - x * s);  // force_closed() ...
-    if constexpr (Adhesion) F += adhesion::force(law.A, a0 * x);       // ... with its adhesion term
+    F = unloading::force_repulsive_closed(law.p.p0, a0, x, s);
+    if constexpr (Adhesion) F += adhesion::force(law.A, a0 * x);  // unloading::force_closed()
     k = unloading::stiffness_repulsive(law.p.E_star, a0 * x);
 }
 

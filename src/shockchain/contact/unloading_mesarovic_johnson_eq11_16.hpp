@@ -60,8 +60,11 @@ template <class S> S contact_radius(const S& h0, const S& a0, const S& p0, const
 /// On the branch \f$s = (h_0-h)/\delta\f$ is the primary quantity and \f$x\f$ is rounded from it by
 /// x_of_s(). \f$\arcsin x\f$ would amplify that rounding by \f$x/s\f$ as \f$h \to h_0\f$ (a relative force
 /// error up to \f$\sqrt{\epsilon}\f$ at the start of unloading); atan2 is well conditioned in both arguments.
+/// For double it is atan_unit::atan2_unit(): branch-free and inline (within 0.91 ulp, like glibc's within
+/// 1 ulp), so that the chain kernel's loop over unloading contacts vectorises (docs/PERFORMANCE.md).
 /// For mp50 it is atan2_q1() (within \f$u(1 + 2^{-25})\f$): Boost's generic `atan2` takes about half the time
 /// of an mp50 run and is off by up to 7 u (tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp).
+/// Requires \f$x, s \ge 0\f$ (first quadrant), as on the branch.
 template <class S> [[gnu::always_inline]] inline S theta(const S& x, const S& s)
 {
     if constexpr (std::is_same_v<S, double>) {
@@ -111,11 +114,17 @@ template <class S> S force_repulsive(const S& p0, const S& a0, const S& x, const
     return S(2) * p0 * a0 * a0 * g_bracket(x, s);
 }
 
-/// force() where g_bracket() takes its closed form (closed_form(x)): the same operations with no branch,
-/// so that a loop over contacts vectorises (theta() is branch-free for double).
+/// force_repulsive() where g_bracket() takes its closed form (closed_form(x)): the same operations with no
+/// branch, so that a loop over contacts vectorises (theta() is branch-free for double).
+template <class S> [[gnu::always_inline]] inline S force_repulsive_closed(const S& p0, const S& a0, const S& x, const S& s)
+{
+    return S(2) * p0 * a0 * a0 * (theta(x, s) - x * s);
+}
+
+/// force() where g_bracket() takes its closed form: force_repulsive_closed() plus the adhesion term.
 template <class S> S force_closed(const S& p0, const S& a0, const S& A, const S& x, const S& s)
 {
-    return S(2) * p0 * a0 * a0 * (theta(x, s) - x * s) + adhesion::force(A, a0 * x);
+    return force_repulsive_closed(p0, a0, x, s) + adhesion::force(A, a0 * x);
 }
 
 /// Unloading force with adhesion, eq. (15):
