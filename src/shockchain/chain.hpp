@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace shockchain {
@@ -158,8 +159,16 @@ void particle_contact_forces(const ChainModel<S>& md, ChainState<S>& st, std::si
         // (most contacts of a compacted chain) in one loop without branches, which vectorises for double
         // (unloading_values), then the few that opened or take the series (unloading_fixup). The same
         // operations on the same values as update(), so the same bits (tests/chain/test_chain_kernel.cpp).
-        if (pp.p.adhesion) general_law_block<Monitor, true>(pp, st, lo, hi);
-        else general_law_block<Monitor, false>(pp, st, lo, hi);
+        // Only where it vectorises: for long double, float128 and mp50 the lists would be copies and the
+        // scratch arrays constructions for nothing (about 25 % of their time), so they call update() per
+        // contact, which is the same pieces for one contact and gives the same bits (tested).
+        if constexpr (std::is_same_v<S, double>) {
+            if (pp.p.adhesion) general_law_block<Monitor, true>(pp, st, lo, hi);
+            else general_law_block<Monitor, false>(pp, st, lo, hi);
+        } else {
+            for (std::size_t j = lo; j < hi; ++j)
+                st.f[j] = update<Monitor>(pp, st.hist[j], st.u[j - 1] - st.u[j], &st.k_rep[j]);
+        }
     }
 }
 

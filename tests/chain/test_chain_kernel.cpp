@@ -538,12 +538,17 @@ template <class S> void require_every_path(const ContactLaw<S>& law, const Chain
 // ---------------------------------------------------------------------------------------------------
 // The checks.
 
-/// particle_contact_forces<Monitor>(lo, hi) on a copy of \p st0 against update<Monitor>() per contact.
+/// The kernel on [lo, hi) of a copy of \p st0 against update<Monitor>() per contact: with \p direct,
+/// general_law_block() itself (the chain calls it for double only; the other types call update() per
+/// contact, and it is checked for them too), otherwise particle_contact_forces(), the chain's entry.
 template <bool Monitor, class S>
-std::string kernel_against_update(const ChainModel<S>& md, const ChainState<S>& st0, std::size_t lo, std::size_t hi)
+std::string kernel_against_update(const ChainModel<S>& md, const ChainState<S>& st0, std::size_t lo, std::size_t hi,
+                                  bool direct)
 {
     ChainState<S> st = st0;
-    detail::particle_contact_forces<Monitor>(md, st, lo, hi);
+    if (!direct) detail::particle_contact_forces<Monitor>(md, st, lo, hi);
+    else if (md.pp.p.adhesion) detail::general_law_block<Monitor, true>(md.pp, st, lo, hi);
+    else detail::general_law_block<Monitor, false>(md.pp, st, lo, hi);
     Diff d;
     for (std::size_t j = 0; j < st.f.size(); ++j) {
         if (lo <= j && j < hi) {
@@ -602,8 +607,11 @@ TEMPLATE_TEST_CASE("general_law_block gives the bits of update() for every conta
         require_every_path(nl.law, st0);
         for (const auto& [lo, hi] : ranges) {
             INFO("[lo, hi) = [" << lo << ", " << hi << ")");
-            CHECK(kernel_against_update<false>(md, st0, lo, hi) == "");
-            CHECK(kernel_against_update<true>(md, st0, lo, hi) == "");
+            for (const bool direct : {true, false}) {
+                INFO((direct ? "general_law_block()" : "particle_contact_forces()"));
+                CHECK(kernel_against_update<false>(md, st0, lo, hi, direct) == "");
+                CHECK(kernel_against_update<true>(md, st0, lo, hi, direct) == "");
+            }
         }
     }
 }

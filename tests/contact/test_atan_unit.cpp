@@ -137,6 +137,19 @@ TEST_CASE("double atan2 of theta is within 0.91 ulp at the octant switches and t
     CHECK(atan_unit::atan2_unit(0.7, 0.7) == atan_unit::pi_4_hi);
 }
 
+TEST_CASE("both residual variants of the double atan2 give the same bits", "[unit]")
+{
+    // The native build (FMA) and a portable one (Dekker's exact product) form the same exact residual, so
+    // they return the same double: the build-flag independence of docs/PERFORMANCE.md. Exact equality.
+    std::mt19937_64 g(2015);
+    int differ = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const double s = uniform(g), x = i % 2 ? unloading::x_of_s(s) : uniform(g);
+        differ += atan_unit::atan2_unit_impl<true>(x, s) != atan_unit::atan2_unit_impl<false>(x, s);
+    }
+    CHECK(differ == 0);
+}
+
 TEST_CASE("theta uses the inline atan2 for double and the library atan2 for the other types", "[unit]")
 {
     std::mt19937_64 g(2014);
