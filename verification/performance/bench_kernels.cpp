@@ -7,6 +7,8 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 using namespace shockchain;
 
@@ -66,7 +68,77 @@ template <class S> void chain_run(benchmark::State& state, bool hertz, long long
     benchmark::DoNotOptimize(st.u.data());
     state.SetItemsProcessed(state.iterations() * state.range(0) * std::max(advance_steps, 1LL));  // particle-steps
 }
+/// The general-law kernel of the chain on its plastic or unloading branch only: a chain of 257 particles
+/// whose 256 particle contacts first load plastically to h0_j = 1 um (1 + j/512), then (unloading case)
+/// sit between the opening overlap and h0, x^2 >= 1/16 (the closed form of eq. (15)); one iteration is
+/// particle_contact_forces() over the 256 contacts at fixed positions (update_deferred() per contact,
+/// then the vectorised pass; at h = h0 a plastic contact stays plastic). Items: contact evaluations.
+void block_kernel(benchmark::State& state)
+{
+    const bool unload = state.range(0) == case_unloading;
+    Scene sc;
+    sc.set("chain.count=257");
+    sc.set("hammer.energy_J_per_g=1");
+    sc.set(std::string("adhesion.enabled=") + (state.range(1) != 0 ? "true" : "false"));
+    RunSetup<double> r = make_setup<double>(sc);
+    ChainState<double> st = initial_state(r.model, r.v0, r.v_first);
+    const std::size_t n = st.u.size();
+    const auto set_overlaps = [&](double scale) {  // h_j = u_{j-1} - u_j = scale * h0_j, with u_{n-1} = 0
+        st.u[n - 1] = 0;
+        for (std::size_t j = n - 1; j >= 1; --j) st.u[j - 1] = st.u[j] + scale * 1e-6 * (1 + double(j) / 512);
+    };
+    set_overlaps(1.0);
+    detail::particle_contact_forces<false>(r.model, st, 1, n);  // plastic: h0_j set
+    if (unload) {
+        set_overlaps(0.9995);  // h0 - h = 5e-4 h0, well inside the branch (s << 1)
+        detail::particle_contact_forces<false>(r.model, st, 1, n);
+    }
+    for (std::size_t j = 1; j < n; ++j) {
+        const ContactHistory<double>& c = st.hist[j];
+        const double s = (c.h0 - (st.u[j - 1] - st.u[j])) / (r.model.pp.delta_per_a0 * c.a0);
+        const bool ok = unload ? (c.regime == Regime::unloading || c.regime == Regime::reloading) &&
+                                     unloading::closed_form(unloading::x_of_s(s))
+                               : c.regime == Regime::plastic;
+        if (!ok) {
+            state.SkipWithError("block_kernel: the contacts are not on the intended branch");
+            return;
+        }
+    }
+    for (auto _ : state) {
+        detail::particle_contact_forces<false>(r.model, st, 1, n);
+        benchmark::ClobberMemory();
+    }
+    benchmark::DoNotOptimize(st.f.data());
+    state.SetItemsProcessed(state.iterations() * static_cast<long long>(n - 1));
+}
+
+/// Throughput floor of the unit every contact evaluation waits on: vector division and square root over
+/// 1024 doubles in L1, the loop g++ makes of them with -march=native. Items: elements.
+void floor_div(benchmark::State& state)
+{
+    std::vector<double> a(1024, 1.2345), b(1024, 0.98765), c(1024);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < a.size(); ++i) c[i] = a[i] / b[i];
+        benchmark::ClobberMemory();
+    }
+    benchmark::DoNotOptimize(c.data());
+    state.SetItemsProcessed(state.iterations() * 1024);
+}
+void floor_sqrt(benchmark::State& state)
+{
+    std::vector<double> a(1024, 1.2345), c(1024);
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < a.size(); ++i) c[i] = std::sqrt(a[i]);
+        benchmark::ClobberMemory();
+    }
+    benchmark::DoNotOptimize(c.data());
+    state.SetItemsProcessed(state.iterations() * 1024);
+}
 } // namespace
+
+BENCHMARK(block_kernel)->Name("block/double")->ArgsProduct({{case_plastic, case_unloading}, {0, 1}});
+BENCHMARK(floor_div)->Name("floor/div");
+BENCHMARK(floor_sqrt)->Name("floor/sqrt");
 
 #define LAW(S, name)                                                                                            \
     BENCHMARK_TEMPLATE(law_eval, S)->Name("law/" name)->ArgsProduct({{case_elastic, case_plastic, case_unloading}, {0, 1}})
