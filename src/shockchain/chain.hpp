@@ -154,10 +154,11 @@ void particle_contact_forces(const ChainModel<S>& md, ChainState<S>& st, std::si
             if constexpr (Monitor) st.k_rep[j] = two_E * sqrt(R0 * hp);  // hertz::stiffness
         }
     } else {
-        // update() in three passes over blocks of contacts: the branches and the history one contact at a
-        // time (update_deferred), then the branch of eq. (15) for the block's yielded contacts below h0
-        // (most contacts of a compacted chain) in one loop without branches, which vectorises for double
-        // (unloading_values), then the few that opened or take the series (unloading_fixup). The same
+        // update() in three passes over blocks of contacts (general_law_block): the branches, labels and
+        // h0 one contact at a time (update_deferred); then the square roots, divisions and arctangents of
+        // the block's plastic contacts and of its contacts on eq. (15) (most contacts of a compacted chain)
+        // in two loops without branches, which vectorise for double (plastic_values, unloading_values);
+        // then the scatter, and the few that opened or take the series (unloading_fixup). The same
         // operations on the same values as update(), so the same bits (tests/chain/test_chain_kernel.cpp).
         // Only where it vectorises: for long double, float128 and mp50 the lists would be copies and the
         // scratch arrays constructions for nothing (about 25 % of their time), so they call update() per

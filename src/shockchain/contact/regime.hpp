@@ -155,9 +155,9 @@ enum class Pending : std::uint8_t {
 };
 
 /// update() without its square roots, divisions and arctangent on the plastic and unloading branches:
-/// the regime, the labels and \f$h_0\f$ are set (selects, not branches: whether a contact of a vibrating
-/// chain rises or falls, yields or unloads, is a coin toss for the branch predictor), and the rest is
-/// left to plastic_values() or unloading_values(). The chain kernel runs those for a block of contacts at
+/// the regime, the labels and \f$h_0\f$ are set, and the rest is left to plastic_values() or
+/// unloading_values(). (g++ compiles the conditional expressions of the labels into jumps; a variant with
+/// bit masks instead, branch-free, was 1.2x slower in the paper bench: the predictor follows them.) The chain kernel runs those for a block of contacts at
 /// a time, where they vectorise; update() for one. Every other branch (virgin elastic, the Hertz and
 /// linear models) is evaluated here. Comparisons through lt()/gt()/ge()/positive() (the raw __float128 for
 /// float128) and square roots through sqrt_rn() (the same correctly rounded value): identical results,
@@ -183,11 +183,10 @@ template <bool WithStiffness, class S>
     } else {
         // Plastic when yielding now or at or beyond h0: h0 = h. Otherwise on eq. (15), labelled by the
         // direction of h (unloading_fixup() relabels a contact that has opened).
-        // (& and | of bools rather than && and ||: no short-circuit jumps.)
         const bool plastic = !c.yielded | ge(h, c.h0);
         const Regime r = c.regime;
         const Regime same = r == Regime::plastic ? Regime::unloading : r;
-        const Regime rose = gt(h, c.h_prev) | (r == Regime::open) ? Regime::reloading : same;
+        const Regime rose = (gt(h, c.h_prev) | (r == Regime::open)) ? Regime::reloading : same;
         const Regime label = lt(h, c.h_prev) ? Regime::unloading : rose;
         c.yielded = true;
         c.h0 = plastic ? h : c.h0;
