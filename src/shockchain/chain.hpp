@@ -160,9 +160,10 @@ void particle_contact_forces(const ChainModel<S>& md, ChainState<S>& st, std::si
         // in two loops without branches, which vectorise for double (plastic_values, unloading_values);
         // then the scatter, and the few that opened or take the series (unloading_fixup). The same
         // operations on the same values as update(), so the same bits (tests/chain/test_chain_kernel.cpp).
-        // Only where it vectorises: for long double, float128 and mp50 the lists would be copies and the
-        // scratch arrays constructions for nothing (about 25 % of their time), so they call update() per
-        // contact, which is the same pieces for one contact and gives the same bits (tested).
+        // Only where it vectorises. Long double, float128 and mp50 call update() per contact, the same
+        // pieces for one contact and the same bits (tested for float128 both ways). For them the blocks
+        // made no measurable difference (the time is in their arithmetic): 0.90-0.97x for long double,
+        // 0.94-1.00x for float128, 1.01-1.07x for mp50, in two sets of 5 interleaved runs of 2e4 paper steps.
         if constexpr (std::is_same_v<S, double>) {
             if (pp.p.adhesion) general_law_block<Monitor, true>(pp, st, lo, hi);
             else general_law_block<Monitor, false>(pp, st, lo, hi);
