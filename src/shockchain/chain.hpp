@@ -117,9 +117,9 @@ void general_law_block(const ContactLaw<S>& pp, ChainState<S>& st, std::size_t l
             ju[mu] = static_cast<std::uint32_t>(j);
             mu += p == Pending::unloading;
         }
-        for (std::size_t k = 0; k < mp; ++k) plastic_values<Adhesion>(pp, hp[k], a0p[k], fp[k], kp[k]);
+        for (std::size_t k = 0; k < mp; ++k) plastic_values<Adhesion, Monitor>(pp, hp[k], a0p[k], fp[k], kp[k]);
         for (std::size_t k = 0; k < mu; ++k)
-            unloading_values<Adhesion>(pp, hu[k], h0u[k], a0u[k], su[k], xu[k], fu[k], ku[k]);
+            unloading_values<Adhesion, Monitor>(pp, hu[k], h0u[k], a0u[k], su[k], xu[k], fu[k], ku[k]);
         for (std::size_t k = 0; k < mp; ++k) {
             const std::size_t j = jp[k];
             st.hist[j].a0 = a0p[k];

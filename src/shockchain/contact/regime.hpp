@@ -156,12 +156,12 @@ enum class Pending : std::uint8_t {
 
 /// update() without its square roots, divisions and arctangent on the plastic and unloading branches:
 /// the regime, the labels and \f$h_0\f$ are set, and the rest is left to plastic_values() or
-/// unloading_values(). (g++ compiles the conditional expressions of the labels into jumps; a variant with
-/// bit masks instead, branch-free, was 1.2x slower in the paper bench: the predictor follows them.) The chain kernel runs those for a block of contacts at
-/// a time, where they vectorise; update() for one. Every other branch (virgin elastic, the Hertz and
-/// linear models) is evaluated here. Comparisons through lt()/gt()/ge()/positive() (the raw __float128 for
-/// float128) and square roots through sqrt_rn() (the same correctly rounded value): identical results,
-/// fewer classifications.
+/// unloading_values(). The chain kernel runs those for a block of contacts at a time, where they
+/// vectorise; update() for one. Every other branch (virgin elastic, the Hertz and linear models) is
+/// evaluated here. g++ compiles the conditional expressions of the labels into jumps; a variant with bit
+/// masks instead, branch-free, was 1.2x slower in the paper bench (the predictor follows them).
+/// Comparisons through lt()/gt()/ge()/positive() (the raw __float128 for float128) and square roots through
+/// sqrt_rn() (the same correctly rounded value): identical results, fewer classifications.
 template <bool WithStiffness, class S>
 [[gnu::always_inline]] inline Pending update_deferred(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S& F,
                                                       S* k_rep)
@@ -200,30 +200,30 @@ template <bool WithStiffness, class S>
 /// The plastic branch at overlap \p h, without branches: \f$a_0\f$ by eq. (9), the force eq. (8) (with the
 /// adhesion term when \p Adhesion) and, for the stability monitor, the unloading stiffness \f$2E^*a_0\f$ the
 /// contact may switch to on the next step (it exceeds the plastic tangent \f$k\f$, so that a step at the
-/// stability limit is never taken blind).
-template <bool Adhesion, class S>
+/// stability limit is never taken blind); \p k only with \p WithStiffness.
+template <bool Adhesion, bool WithStiffness, class S>
 [[gnu::always_inline]] inline void plastic_values(const ContactLaw<S>& law, const S& h, S& a0, S& F, S& k)
 {
     a0 = sqrt_rn(law.two_c2_R0 * h);
     F = law.k * h;  // detail::plastic_force()
     if constexpr (Adhesion) F += adhesion::force(law.A, a0);
-    k = unloading::stiffness_repulsive(law.p.E_star, a0);
+    if constexpr (WithStiffness) k = unloading::stiffness_repulsive(law.p.E_star, a0);
 }
 
 /// The branch of eq. (15) at overlap \p h of a contact with history \f$(h_0, a_0)\f$, without branches
 /// (a loop of it vectorises for double): \f$s = (h_0 - h)/\delta\f$, \f$x = a/a_0\f$ by eqs. (13)-(14), the force
 /// unloading::force_closed() (its adhesion term only with \p Adhesion: without, it is \f$-0\f$ and adding it
-/// changes no bit) and the repulsive stiffness \f$2E^*a\f$. needs_fixup() tells whether unloading_fixup()
-/// must correct them.
-template <bool Adhesion, class S>
+/// changes no bit) and, with \p WithStiffness, the repulsive stiffness \f$2E^*a\f$. needs_fixup() tells
+/// whether unloading_fixup() must correct them.
+template <bool Adhesion, bool WithStiffness, class S>
 [[gnu::always_inline]] inline void unloading_values(const ContactLaw<S>& law, const S& h, const S& h0, const S& a0, S& s,
                                                     S& x, S& F, S& k)
 {
     s = (h0 - h) / (law.delta_per_a0 * a0);
     x = unloading::x_of_s(s);  // NaN for s > 1: replaced by unloading_fixup()
-    F = unloading::force_repulsive_closed(law.p.p0, a0, x, s);
-    if constexpr (Adhesion) F += adhesion::force(law.A, a0 * x);  // unloading::force_closed()
-    k = unloading::stiffness_repulsive(law.p.E_star, a0 * x);
+    if constexpr (Adhesion) F = unloading::force_closed(law.p.p0, a0, law.A, x, s);
+    else F = unloading::force_repulsive_closed(law.p.p0, a0, x, s);
+    if constexpr (WithStiffness) k = unloading::stiffness_repulsive(law.p.E_star, a0 * x);
 }
 
 /// Whether unloading_values() at \p s, \p x needs unloading_fixup(): \f$s \ge 1\f$ (open) or \f$x^2 < 1/16\f$
@@ -265,14 +265,14 @@ S update(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S* k_rep = 
     switch (detail::update_deferred<WithStiffness>(law, c, h, F, k_rep)) {
     case detail::Pending::none: break;
     case detail::Pending::plastic:
-        if (law.p.adhesion) detail::plastic_values<true>(law, h, c.a0, F, k);
-        else detail::plastic_values<false>(law, h, c.a0, F, k);
+        if (law.p.adhesion) detail::plastic_values<true, WithStiffness>(law, h, c.a0, F, k);
+        else detail::plastic_values<false, WithStiffness>(law, h, c.a0, F, k);
         if constexpr (WithStiffness) *k_rep = k;
         break;
     case detail::Pending::unloading: {
         S s, x;
-        if (law.p.adhesion) detail::unloading_values<true>(law, h, c.h0, c.a0, s, x, F, k);
-        else detail::unloading_values<false>(law, h, c.h0, c.a0, s, x, F, k);
+        if (law.p.adhesion) detail::unloading_values<true, WithStiffness>(law, h, c.h0, c.a0, s, x, F, k);
+        else detail::unloading_values<false, WithStiffness>(law, h, c.h0, c.a0, s, x, F, k);
         if constexpr (WithStiffness) *k_rep = k;
         if (detail::needs_fixup(s, x)) detail::unloading_fixup<WithStiffness>(law, c, s, x, F, k_rep);
         break;

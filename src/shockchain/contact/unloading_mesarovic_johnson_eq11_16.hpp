@@ -84,6 +84,9 @@ template <class S> bool closed_form(const S& x)
     return !lt(x * x, sixteenth);
 }
 
+/// The closed form of g_bracket(), \f$\theta(x, s) - x s\f$ (eq. (15)); accurate for \f$x^2 \ge 1/16\f$ (closed_form()).
+template <class S> [[gnu::always_inline]] inline S g_closed(const S& x, const S& s) { return theta(x, s) - x * s; }
+
 /// \f$g(x) = \arcsin x - x\sqrt{1-x^2}\f$, the bracket of eqs. (15)-(16), given \f$x\f$ and
 /// \f$s = \sqrt{1-x^2}\f$ (\f$\arcsin x\f$ as theta()). For small \f$x\f$ the difference cancels, so its series
 /// \f$g = \sum_{n\ge0} \frac{2\,C_n}{2n+3} x^{2n+3}\f$, \f$C_n = \binom{2n}{n}4^{-n}\f$, is summed to the
@@ -103,7 +106,7 @@ template <class S> S g_bracket(const S& x, const S& s)
         }
         return sum;
     }
-    return theta(x, s) - x * s;
+    return g_closed(x, s);
 }
 
 /// Repulsive part of the unloading force, the first term of eq. (15):
@@ -114,15 +117,16 @@ template <class S> S force_repulsive(const S& p0, const S& a0, const S& x, const
     return S(2) * p0 * a0 * a0 * g_bracket(x, s);
 }
 
-/// force_repulsive() where g_bracket() takes its closed form (closed_form(x)): the same operations with no
-/// branch, so that a loop over contacts vectorises (theta() is branch-free for double).
+/// force_repulsive(), the first term of eq. (15), where g_bracket() takes its closed form (closed_form(x)):
+/// the same operations with no branch, so that a loop over contacts vectorises (theta() is branch-free for
+/// double).
 template <class S> [[gnu::always_inline]] inline S force_repulsive_closed(const S& p0, const S& a0, const S& x, const S& s)
 {
-    return S(2) * p0 * a0 * a0 * (theta(x, s) - x * s);
+    return S(2) * p0 * a0 * a0 * g_closed(x, s);
 }
 
-/// force() where g_bracket() takes its closed form: force_repulsive_closed() plus the adhesion term.
-template <class S> S force_closed(const S& p0, const S& a0, const S& A, const S& x, const S& s)
+/// force(), eq. (15), where g_bracket() takes its closed form: force_repulsive_closed() plus the adhesion term.
+template <class S> [[gnu::always_inline]] inline S force_closed(const S& p0, const S& a0, const S& A, const S& x, const S& s)
 {
     return force_repulsive_closed(p0, a0, x, s) + adhesion::force(A, a0 * x);
 }
