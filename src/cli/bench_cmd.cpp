@@ -75,10 +75,11 @@ template <class S> int bench(const BenchArgs& a, const Scene& sc)
         std::printf("{\"case\": \"%s\", \"n\": %lld, \"steps\": %lld, \"dt_s\": %.17g, \"precision\": \"%s\", "
                     "\"sets\": [%s], \"loop\": \"%s\", \"repeat\": %d, \"wall_s\": %.9g, \"wall_s_runs\": [%s], "
                     "\"particle_steps_per_s\": %.6g, \"contact_steps_per_s\": %.6g, "
-                    "\"hertz_fast_path\": %s, \"checksum_m\": %.17g}\n",
+                    "\"hertz_fast_path\": %s, \"checksum_m\": %.17g, \"checksum_full_m\": \"%s\"}\n",
                     a.bench_case.c_str(), static_cast<long long>(r.model.n), a.steps, to_double(r.model.dt),
                     std::string(precision_name<S>()).c_str(), sets.c_str(), a.loop.c_str(), a.repeat, wall, runs.c_str(), ps, cs,
-                    hertz_fast_path(r.model) ? "true" : "false", to_double(checksum));
+                    hertz_fast_path(r.model) ? "true" : "false", to_double(checksum),
+                    fmt(checksum, roundtrip_digits<S>()).c_str());
     } else {
         std::printf("%s n=%d steps=%lld dt=%.4g s %s, loop %s: %.4g s wall (median of %d), %.4g particle-steps/s, "
                     "%.4g contact-steps/s\n",

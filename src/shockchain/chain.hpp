@@ -11,6 +11,7 @@
 /// force on particle \f$i\f$ is \f$\bar F_i = f_i - f_{i+1}\f$ (positive along \f$x\f$, towards the dead end).
 
 #include "shockchain/contact/regime.hpp"
+#include "shockchain/scalar_math.hpp"
 #include "shockchain/timestep_eq19.hpp"
 
 #include <algorithm>
@@ -151,7 +152,7 @@ void particle_contact_forces(const ChainModel<S>& md, ChainState<S>& st, std::si
             const S h = u[j - 1] - u[j];
             const S hp = h > S(0) ? h : S(0);
             f[j] = detail::hertz_force_c(c, hp);
-            if constexpr (Monitor) st.k_rep[j] = two_E * sqrt(R0 * hp);  // hertz::stiffness
+            if constexpr (Monitor) st.k_rep[j] = two_E * sqrt_rn(R0 * hp);  // hertz::stiffness
         }
     } else {
         // update() in three passes over blocks of contacts (general_law_block): the branches, labels and

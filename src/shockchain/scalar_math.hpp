@@ -5,6 +5,7 @@
 /// (bitwise neutral); only float128 and mp50 take other routes, each with the same rounding as, or a
 /// bound stated beside, the route it replaces.
 
+#include "shockchain/limb_kernels.hpp"
 #include "shockchain/scalar.hpp"
 
 #include <array>
@@ -24,7 +25,7 @@ template <class S> decltype(auto) cmp_value(const S& x)
     else return (x);
 }
 
-/// A cpp_bin_float with 32 more bits than \p S: the working precision of sqrt_rn() and atan2_q1() for mp50.
+/// A cpp_bin_float with 32 more bits than \p S: the working precision of atan2_q1() for mp50.
 template <class S>
 using wider = mp::number<mp::cpp_bin_float<std::numeric_limits<S>::digits + 32, mp::digit_base_2>, mp::et_off>;
 } // namespace detail
@@ -45,51 +46,32 @@ template <class S> bool positive(const S& x)
 }
 
 /// \f$\sqrt{x}\f$ correctly rounded to nearest, as `std::sqrt` and Boost's `sqrt` are for every scalar:
-/// the result is bitwise that of `sqrt(x)` (tested), only faster for mp50.
+/// the result is bitwise that of `sqrt(x)` (tested), only faster for mp50 and float128.
 ///
 /// Boost's cpp_bin_float square root takes the integer square root of the shifted significand bit by
-/// bit (2.4 us for mp50 here). Instead, with \f$x = m\,2^{e}\f$, \f$e\f$ even, \f$m \in [1/2, 2)\f$: two Newton
-/// steps \f$y \leftarrow (y + m/y)/2\f$ from the double \f$\sqrt m\f$ in the working precision \f$p + 32\f$ bits
-/// (detail::wider; \f$p\f$ the precision of \p S) give \f$y\f$ within \f$2^{-106}\f$ then, bounded by the working
-/// rounding, within a few units of \f$2^{-p-32}\f$ relative, i.e. below \f$2^{-28}\f$ ulp of \p S. Rounding
-/// \f$y\f$ to \p S is therefore the correctly rounded \f$\sqrt x\f$ unless \f$\sqrt x\f$ lies within
-/// \f$2^{-16}\f$ ulp of a midpoint between two numbers of \p S (Ziv's rounding test on the exact difference
-/// \f$y - r\f$; a power-of-two \f$r\f$, whose lower neighbour is half an ulp closer, is treated as such a case);
-/// then Boost's exact square root is returned. \f$\sqrt x\f$ is never exactly a midpoint (its square would
-/// have \f$2p+1\f$ significant bits), so the fallback is rare.
+/// bit (2.4 us for mp50 here), libquadmath's `sqrtq` about 0.35 us. For mp50 a finite \f$x > 0\f$ goes to
+/// limbs::sqrt_mp50(), for float128 a finite \f$x > 0\f$ (subnormals too) to limbs::sqrt_f128() (src/shockchain/limb_kernels.hpp):
+/// a candidate from long double approximations and Newton steps on the 64-bit limbs of the
+/// significand, then the exact integer remainder moves it to the nearest integer root, which is the
+/// correctly rounded value by construction. Other arguments go to `sqrt`.
 template <class S> S sqrt_rn(const S& x)
 {
     if constexpr (std::is_same_v<S, mp50>) {
-        using W = detail::wider<S>;
-        using std::sqrt;
-        if (!(x > S(0)) || !is_finite(x)) return sqrt(x);
-        int e = 0;
-        W m = frexp(W(x), &e);  // x = m 2^e, m in [1/2, 1)
-        if (e % 2 != 0) {
-            m = ldexp(m, 1);  // m in [1, 2)
-            --e;
-        }
-        W q(1 / std::sqrt(static_cast<double>(m)));  // 1/sqrt(m), relative error below 2^-51
-        const W three(3);
-        q *= ldexp(three - m * q * q, -1);           // 2^-101
-        q *= ldexp(three - m * q * q, -1);           // bounded by the working rounding
-        const W y = ldexp(m * q, e / 2);
-        const S r(y);
-        int er = 0;
-        const S mr = frexp(r, &er);  // r = mr 2^er, mr in [1/2, 1)
-        if (mr == ldexp(S(1), -1)) return sqrt(x);
-        const W ulp = ldexp(W(1), er - std::numeric_limits<S>::digits);
-        const W d = abs(y - W(r));  // exact: y and r agree to p bits
-        if (abs(d - ldexp(ulp, -1)) <= ldexp(ulp, -16)) return sqrt(x);
-        return r;
+        const auto& b = x.backend();
+        if (b.sign() || b.exponent() > std::decay_t<decltype(b)>::max_exponent) return sqrt(x);  // < 0, 0, inf, NaN
+        return detail::limbs::sqrt_mp50(x);
+    } else if constexpr (std::is_same_v<S, float128>) {
+        S r;
+        return detail::limbs::sqrt_f128(x, r) ? r : sqrt(x);
     } else {
         using std::sqrt;
         return sqrt(x);
     }
 }
 
-/// \f$\operatorname{atan2}(y, x)\f$ in the first quadrant, \f$y \ge 0\f$, \f$x \ge 0\f$, for mp50 (other types and
-/// arguments: `atan2` itself).
+namespace detail {
+/// The wide route of atan2_q1(): \f$\operatorname{atan2}(y, x)\f$ in the first quadrant, \f$y \ge 0\f$,
+/// \f$x \ge 0\f$, for mp50 (other types and arguments: `atan2` itself), in cpp_bin_float arithmetic.
 ///
 /// Boost's generic mp50 `atan` is Newton's iteration on \f$\tan\f$ with \f$\sin\f$ and \f$\cos\f$ series
 /// (29 us here). Instead, in the working precision \f$p + 32\f$ bits (detail::wider), with \f$t = y/x \le 1\f$
@@ -104,7 +86,7 @@ template <class S> S sqrt_rn(const S& x)
 /// for \f$k \ge 1\f$ (\f$\theta \ge t_k/1.3\f$) and absent for \f$k = 0\f$. The result, rounded once to \p S, is
 /// within \f$u(1 + 2^{-25})\f$ of \f$\operatorname{atan2}\f$, \f$u = \epsilon/2\f$: inside the \f$2u\f$ that the
 /// rounding bounds of eq. (15) allow for \f$\theta\f$ (tests/support/bounds.hpp).
-template <class S> S atan2_q1(const S& y, const S& x)
+template <class S> S atan2_q1_wide(const S& y, const S& x)
 {
     if constexpr (std::is_same_v<S, mp50>) {
         using W = detail::wider<S>;
@@ -137,6 +119,32 @@ template <class S> S atan2_q1(const S& y, const S& x)
         W th = atan_k[static_cast<std::size_t>(k)] + r * p;
         if (swapped) th = half_pi - th;
         return S(th);
+    } else {
+        using std::atan2;
+        return atan2(y, x);
+    }
+}
+
+} // namespace detail
+
+/// \f$\operatorname{atan2}(y, x)\f$ in the first quadrant, \f$y \ge 0\f$, \f$x \ge 0\f$, for mp50 and float128
+/// (double and long double: `atan2` itself).
+///
+/// Positive finite arguments (normal, for float128) whose exponents differ by at most 40 take
+/// limbs::atan2_rn() (src/shockchain/limb_kernels.hpp): the reduction and series of atan2_q1_wide() in
+/// fixed point on the significands' limbs (256 bits for mp50, 192 for float128), within 3.2 units of
+/// the last bit, rounded once and correctly (Ziv's test). Where that test cannot decide, and for the
+/// other arguments: for mp50 detail::atan2_q1_wide() (within \f$u(1 + 2^{-25})\f$), for float128
+/// libquadmath's `atan2q` (within 2.38 u in the sweep of verification/precision/atan2_sweep.cpp; it was
+/// the float128 route before, and the fast path replaces it in all but the rare cases).
+template <class S> S atan2_q1(const S& y, const S& x)
+{
+    if constexpr (std::is_same_v<S, mp50> || std::is_same_v<S, float128>) {
+        S r;
+        if (detail::limbs::atan2_rn(y, x, r)) return r;
+    }
+    if constexpr (std::is_same_v<S, mp50>) {
+        return detail::atan2_q1_wide(y, x);
     } else {
         using std::atan2;
         return atan2(y, x);

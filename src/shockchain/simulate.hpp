@@ -394,7 +394,7 @@ RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::a
         S lam = gershgorin_lambda(kmax, md.m);
         if (md.hammer) lam = std::max(lam, gershgorin_lambda(s.k_rep[0], md.M));
         if (lam == S(0)) return;
-        const S dt_crit = S(2) / sqrt(lam);
+        const S dt_crit = S(2) / sqrt_rn(lam);
         const double margin = to_double(dt_crit / md.dt);
         out.stability_margin_min = std::min(out.stability_margin_min, margin);
         if (!(margin >= 1.0)) {

@@ -3,7 +3,7 @@
 /// The time step of eq. (19) of \cite shoaib2011 and the stability limit of the central-difference
 /// scheme for the current contact stiffnesses.
 
-#include "shockchain/scalar.hpp"
+#include "shockchain/scalar_math.hpp"
 
 namespace shockchain {
 
@@ -14,7 +14,7 @@ namespace shockchain {
 template <class S> S dt_eq19(const S& f_t, const S& m, const S& k)
 {
     using std::sqrt;
-    return f_t * sqrt(m / k);
+    return f_t * sqrt_rn(m / k);
 }
 
 /// Critical step of the central-difference scheme (eqs. (17)-(18)) for a body of mass \p m held by

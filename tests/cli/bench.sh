@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `shockchain bench`: the JSON contract of the performance issue (particle_steps_per_s,
 # contact_steps_per_s, wall_s, n, steps, precision, consistent with each other); `--loop advance` and
-# `--loop step` end in the same bits (checksum_m) in double and float128; the general contact law
+# `--loop step` end in the same bits (checksum_m, and checksum_full_m with all the scalar's digits) in
+# double and float128; the general contact law
 # reproduces the Hertz fast path's bits when it has nothing else to do (never-yielding elastoplastic
 # law; adhesion on with zero work), so the timing difference between them is bookkeeping only
 # (docs/PERFORMANCE.md); bad options exit 1 (usage) or 2 (scene input) naming the option or key.
@@ -33,15 +34,31 @@ assert abs(d["contact_steps_per_s"] * d["wall_s"] / (99 * 2000) - 1) < 1e-5  # f
 assert d["hertz_fast_path"] is True
 PY
 
-# 2. advance() and verlet_step() per step: the same bits (the checksum is printed with 17 digits).
+# 2. advance() and verlet_step() per step: the same bits. checksum_m is printed with 17 digits,
+#    checksum_full_m with all the scalar's digits (36 for float128), so it resolves the last bit.
 for prec in double float128; do
   for c in "hertz-chain --n 50 --steps 3000" "paper --n 30 --steps 3000"; do
     checks=$((checks + 1))
-    a=$(field "$(bench --case $c --precision $prec --loop advance)" checksum_m)
-    s=$(field "$(bench --case $c --precision $prec --loop step)" checksum_m)
-    [ -n "$a" ] && [ "$a" = "$s" ] || fail "$c $prec: advance checksum $a, step checksum $s"
+    ja=$(bench --case $c --precision $prec --loop advance)
+    js=$(bench --case $c --precision $prec --loop step)
+    for k in checksum_m checksum_full_m; do
+      a=$(field "$ja" $k)
+      s=$(field "$js" $k)
+      [ -n "$a" ] && [ "$a" = "$s" ] || fail "$c $prec: advance $k $a, step $k $s"
+    done
   done
 done
+# checksum_full_m carries the scalar's round-trip digits and rounds to checksum_m.
+j=$(bench --case paper --n 10 --steps 200 --precision mp50)
+checks=$((checks + 1))
+$py - "$j" << 'PY' || fail "checksum_full_m: $j"
+import json, sys
+from decimal import Decimal
+d = json.loads(sys.argv[1])
+full = d["checksum_full_m"]
+assert len(full.split("e")[0].replace(".", "").lstrip("-0")) >= 50, full  # mp50: 52 round-trip digits
+assert float(Decimal(full)) == d["checksum_m"], (full, d["checksum_m"])
+PY
 
 # 3. "Model only what a scene needs": the general law, given the Hertz chain, gives the fast path's bits.
 fast=$(bench --case hertz-chain --n 64 --steps 5000)

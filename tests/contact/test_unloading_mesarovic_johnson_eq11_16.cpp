@@ -91,10 +91,11 @@ TEMPLATE_LIST_TEST_CASE("eq (15) equals F0 times eq (16)", "[property]", Scalars
 
 TEMPLATE_LIST_TEST_CASE("the library atan2 is within bounds::atan2_u of atan2 at 100 digits", "[unit]", Scalars)
 {
-    // The premise of bounds::g_u and bounds::I_u: theta() (the library atan2 of S) within atan2_u<S>() u of
-    // atan2 of the same inputs at 100 digits. Sample (fixed seed): 4000 branch pairs (x_of_s(s), s) and 2000
-    // arbitrary pairs in [0, 1]^2, each coordinate from two uniform doubles (more bits than one), plus the
-    // worst float128 point of 1e5 such draws (2.36 u for libquadmath, above the 2 u of 1 ulp).
+    // The premise of bounds::g_u and bounds::I_u: theta() (the atan2 of S that it uses) within atan2_u<S>() u
+    // of atan2 of the same inputs at 100 digits. Sample (fixed seed): 4000 branch pairs (x_of_s(s), s) and
+    // 2000 arbitrary pairs in [0, 1]^2, each coordinate from two uniform doubles (more bits than one), plus
+    // the worst point of libquadmath's atan2q in 1e5 such draws (2.36 u, above the 2 u of 1 ulp), which
+    // was theta()'s float128 route before atan2_q1() (correctly rounded there now).
     using S = TestType;
     const double k = bounds::atan2_u<S>();
     const Ref u = to_ref(eps<S>()) / 2;

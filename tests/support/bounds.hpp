@@ -16,13 +16,15 @@
 
 namespace shockchain::test::bounds {
 
-/// Allowance for the library's \f$\operatorname{atan2}\f$ (\f$\theta\f$ of unloading::theta()), in units of u:
+/// Allowance for the atan2 of unloading::theta() (\f$\theta\f$), in units of u:
 /// 1 ulp = 2 u for double (atan_unit::atan2_unit(), within 0.91 ulp: tests/contact/test_atan_unit.cpp),
 /// long double (glibc) and mp50 (atan2_q1(), within \f$u(1+2^{-25})\f$);
-/// 3 u for float128, whose libquadmath atan2q is not within 1 ulp: 2.38 u worst against 100 digits in
-/// 3e5 random first-quadrant points (`build/verification/atan2_sweep 300000`,
-/// verification/precision/atan2_sweep.cpp). The premise is itself tested ("the library atan2 is within
-/// bounds::atan2_u", tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp, with a worst point found).
+/// 3 u for float128: atan2_q1() is correctly rounded on its fast path (tests/test_scalar_math.cpp), but
+/// arguments outside it (a zero argument, exponents more than 40 apart, subnormals) fall back to
+/// libquadmath's atan2q, which is not within 1 ulp: 2.38 u worst against 100 digits in 3e5 random
+/// first-quadrant points, when it was theta()'s route for all arguments (verification/precision/atan2_sweep.cpp).
+/// The premise is itself tested ("the library atan2 is within bounds::atan2_u",
+/// tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp, with atan2q's worst point found).
 template <class S> double atan2_u() { return std::is_same_v<S, float128> ? 3.0 : 2.0; }
 
 /// Upper bound on the number of series terms summed before |term| <= eps sum (term ratio <= x^2).

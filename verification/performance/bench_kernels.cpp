@@ -134,8 +134,40 @@ void floor_sqrt(benchmark::State& state)
     benchmark::DoNotOptimize(c.data());
     state.SetItemsProcessed(state.iterations() * 1024);
 }
+
+/// One call of a scalar helper over 256 arguments like those of the unloading branch (s in (0, 1),
+/// x = sqrt((1 - s)(1 + s))): the limb kernels (sqrt_rn(), atan2_q1(); src/shockchain/limb_kernels.hpp)
+/// against the library routines they replace (Boost's sqrt and atan2 for mp50, libquadmath's sqrtq
+/// and atan2q for float128). Items: calls.
+enum Fn : long { fn_sqrt_rn, fn_sqrt, fn_atan2_q1, fn_atan2 };
+template <class S> void scalar_fn(benchmark::State& state)
+{
+    const Fn f = static_cast<Fn>(state.range(0));
+    std::vector<S> s(256), x(256), out(256);
+    for (std::size_t i = 0; i < s.size(); ++i) {
+        s[i] = S(static_cast<int>(i) + 1) / S(258) + S(i) * eps<S>() * S(1000);
+        x[i] = sqrt_rn((S(1) - s[i]) * (S(1) + s[i]));
+    }
+    using std::atan2;
+    using std::sqrt;
+    for (auto _ : state) {
+        for (std::size_t i = 0; i < s.size(); ++i) {
+            switch (f) {
+            case fn_sqrt_rn: out[i] = sqrt_rn(s[i]); break;
+            case fn_sqrt: out[i] = sqrt(s[i]); break;
+            case fn_atan2_q1: out[i] = atan2_q1(x[i], s[i]); break;
+            case fn_atan2: out[i] = atan2(x[i], s[i]); break;
+            }
+        }
+        benchmark::ClobberMemory();
+    }
+    benchmark::DoNotOptimize(out.data());
+    state.SetItemsProcessed(state.iterations() * 256);
+}
 } // namespace
 
+BENCHMARK_TEMPLATE(scalar_fn, float128)->Name("scalar/float128")->DenseRange(fn_sqrt_rn, fn_atan2);
+BENCHMARK_TEMPLATE(scalar_fn, mp50)->Name("scalar/mp50")->DenseRange(fn_sqrt_rn, fn_atan2);
 BENCHMARK(block_kernel)->Name("block/double")->ArgsProduct({{case_plastic, case_unloading}, {0, 1}});
 BENCHMARK(floor_div)->Name("floor/div");
 BENCHMARK(floor_sqrt)->Name("floor/sqrt");

@@ -12,7 +12,7 @@ namespace shockchain::adhesion {
 template <class S> S coefficient(const S& w, const S& E_star)
 {
     using std::sqrt;
-    return S(2) * sqrt(S(2) * pi<S>() * w * E_star);
+    return S(2) * sqrt_rn(S(2) * pi<S>() * w * E_star);
 }
 
 /// Adhesive force at contact radius \p a, the second term of eq. (15), a tension:
@@ -29,7 +29,7 @@ template <class S> S force(const S& A, const S& a)
 template <class S> S dforce_da(const S& A, const S& a)
 {
     using std::sqrt;
-    return -S(3) / S(2) * A * sqrt(a);
+    return -S(3) / S(2) * A * sqrt_rn(a);
 }
 
 /// Work of the adhesive force along a loading branch whose contact radius is \f$a^2 = \beta R_0 h\f$
@@ -38,8 +38,8 @@ template <class S> S dforce_da(const S& A, const S& a)
 template <class S> S loading_energy(const S& A, const S& beta_R0, const S& h)
 {
     using std::sqrt;
-    const S q = sqrt(beta_R0 * h);  // the contact radius a
-    return -S(4) / S(7) * A * q * sqrt(q) * h;
+    const S q = sqrt_rn(beta_R0 * h);  // the contact radius a
+    return -S(4) / S(7) * A * q * sqrt_rn(q) * h;
 }
 
 } // namespace shockchain::adhesion

@@ -13,7 +13,7 @@ namespace shockchain::hertz {
 template <class S> S force(const S& E_star, const S& R0, const S& h)
 {
     using std::sqrt;
-    return S(4) / S(3) * E_star * sqrt(R0 * h) * h;
+    return S(4) / S(3) * E_star * sqrt_rn(R0 * h) * h;
 }
 
 /// Hertz contact radius \f$a = \sqrt{R_0 h}\f$ [m] (Johnson 1985, eq. 4.23; used with eq. (3)).
@@ -34,7 +34,7 @@ template <class S> S stiffness(const S& E_star, const S& R0, const S& h)
 template <class S> S energy(const S& E_star, const S& R0, const S& h)
 {
     using std::sqrt;
-    return S(8) / S(15) * E_star * sqrt(R0 * h) * h * h;
+    return S(8) / S(15) * E_star * sqrt_rn(R0 * h) * h * h;
 }
 
 } // namespace shockchain::hertz

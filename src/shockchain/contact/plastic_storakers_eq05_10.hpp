@@ -2,7 +2,7 @@
 /// \file
 /// Storåkers plastic loading, eqs. (4)-(10) of \cite shoaib2011 (Storåkers, Biwa & Larsson 1997).
 
-#include "shockchain/scalar.hpp"
+#include "shockchain/scalar_math.hpp"
 
 namespace shockchain::storakers {
 
@@ -14,7 +14,7 @@ template <class S> S eta(const S& M, const S& c2, const S& sigma0, const S& R0)
 {
     using std::pow;
     using std::sqrt;
-    const S c = sqrt(c2);
+    const S c = sqrt_rn(c2);
     return pow(S(2), S(1) - M / S(2)) * pow(S(3), S(1) - M) * pi<S>() * pow(c, S(2) + M) * sigma0 *
            pow(R0, S(1) - M / S(2));
 }
@@ -54,7 +54,7 @@ template <class S> S force(const S& c2, const S& sigma_y, const S& R0, const S& 
 template <class S> S contact_radius(const S& c2, const S& R0, const S& h)
 {
     using std::sqrt;
-    return sqrt(S(2) * c2 * R0 * h);
+    return sqrt_rn(S(2) * c2 * R0 * h);
 }
 
 /// Work of the perfectly plastic force eq. (8) from \p h1 to \p h2 (repulsive part):

@@ -14,6 +14,7 @@
 #include "shockchain/contact/plastic_storakers_eq05_10.hpp"
 #include "shockchain/contact/unloading_mesarovic_johnson_eq11_16.hpp"
 #include "shockchain/material.hpp"
+#include "shockchain/scalar_math.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -99,7 +100,7 @@ template <class S> struct ContactLaw {
         beta_el_R0 = p.adhesion_radius == AdhesionRadius::plastic ? two_c2_R0 : p.R0;
         delta_per_a0 = S(2) * p.p0 / p.E_star;
         using std::sqrt;
-        hertz_c = S(4) / S(3) * p.E_star * sqrt(p.R0);
+        hertz_c = S(4) / S(3) * p.E_star * sqrt_rn(p.R0);
         h_y = storakers::yield_overlap(p.E_star, p.c2, p.sigma_y, p.R0);
         // Net-force rule with the literal radii: for small h the plastic adhesion term
         // -A (2c^2 R0 h)^{3/4} is below the Hertz one -A (R0 h)^{3/4} (2c^2 > 1), and it dominates the
@@ -394,8 +395,8 @@ template <class S> S yield_force_jump(const ContactLaw<S>& law)
 {
     using std::sqrt;
     if (!law.p.adhesion || law.h_y == S(0)) return S(0);
-    const S ap = sqrt(law.two_c2_R0 * law.h_y), ae = sqrt(law.beta_el_R0 * law.h_y);
-    return -law.A * (ap * sqrt(ap) - ae * sqrt(ae));
+    const S ap = sqrt_rn(law.two_c2_R0 * law.h_y), ae = sqrt_rn(law.beta_el_R0 * law.h_y);
+    return -law.A * (ap * sqrt_rn(ap) - ae * sqrt_rn(ae));
 }
 
 } // namespace shockchain

@@ -31,7 +31,7 @@ template <class S> S recovered_indentation(const S& p0, const S& a0, const S& E_
 {
     using std::sqrt;
     const S x = a / a0;
-    return recoverable_indentation(p0, a0, E_star) * sqrt((S(1) - x) * (S(1) + x));
+    return recoverable_indentation(p0, a0, E_star) * sqrt_rn((S(1) - x) * (S(1) + x));
 }
 
 /// \f$s = \sqrt{1-(a/a_0)^2} = h_u/\delta\f$ from eqs. (13)-(14), clamped to [0, 1].
@@ -62,14 +62,16 @@ template <class S> S contact_radius(const S& h0, const S& a0, const S& p0, const
 /// error up to \f$\sqrt{\epsilon}\f$ at the start of unloading); atan2 is well conditioned in both arguments.
 /// For double it is atan_unit::atan2_unit(): branch-free and inline (within 0.91 ulp, like glibc's within
 /// 1 ulp), so that the chain kernel's loop over unloading contacts vectorises (docs/PERFORMANCE.md).
-/// For mp50 it is atan2_q1() (within \f$u(1 + 2^{-25})\f$): Boost's generic `atan2` takes about half the time
-/// of an mp50 run and is off by up to 7 u (tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp).
+/// For mp50 and float128 it is atan2_q1(), correctly rounded on its fast path (src/shockchain/limb_kernels.hpp):
+/// Boost's generic mp50 `atan2` took about half the time of an mp50 run and is off by up to 7 u, and
+/// libquadmath's `atan2q` took a quarter of a float128 run and is off by up to 2.38 u
+/// (tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp).
 /// Requires \f$x, s \ge 0\f$ (first quadrant), as on the branch.
 template <class S> [[gnu::always_inline]] inline S theta(const S& x, const S& s)
 {
     if constexpr (std::is_same_v<S, double>) {
         return atan_unit::atan2_unit(x, s);
-    } else if constexpr (std::is_same_v<S, mp50>) {
+    } else if constexpr (std::is_same_v<S, mp50> || std::is_same_v<S, float128>) {
         return atan2_q1(x, s);
     } else {
         using std::atan2;
@@ -158,7 +160,7 @@ template <class S> S force_ratio(const S& chi_, const S& x, const S& s)
 {
     using std::sqrt;
     const S two_over_pi = S(2) / pi<S>();
-    return two_over_pi * g_bracket(x, s) - S(4) * sqrt((S(1) - two_over_pi) * chi_ / pi<S>()) * x * sqrt(x);
+    return two_over_pi * g_bracket(x, s) - S(4) * sqrt_rn((S(1) - two_over_pi) * chi_ / pi<S>()) * x * sqrt_rn(x);
 }
 
 /// Repulsive unloading stiffness, the derivative of the first term of eq. (15) through eq. (14):
@@ -172,7 +174,7 @@ template <class S> S stiffness_adhesive(const S& A, const S& E_star, const S& p0
 {
     using std::sqrt;
     if (A == S(0)) return S(0);
-    return -S(3) / S(4) * A * E_star * s * sqrt(a0) / (p0 * sqrt(x));
+    return -S(3) / S(4) * A * E_star * s * sqrt_rn(a0) / (p0 * sqrt_rn(x));
 }
 
 /// \f$I(x) = x - \sqrt{1-x^2}\arcsin x - x^3/3 = \int_0^x g(t)\,t/\sqrt{1-t^2}\,dt\f$, with the series
@@ -225,7 +227,7 @@ template <class S> S energy_adhesive(const S& A, const S& a0, const S& delta, co
     if (s <= S(0)) B = B_complete;  // not x >= 1: x rounds to 1 already for s < sqrt(eps)
     else if (S(2) * s >= S(1)) B = boost::math::beta(S(7) / S(4), S(1) / S(2), x * x, no_promote());
     else B = B_complete - boost::math::beta(S(1) / S(2), S(7) / S(4), s * s, no_promote());
-    return -A * a0 * sqrt(a0) * delta * B / S(2);
+    return -A * a0 * sqrt_rn(a0) * delta * B / S(2);
 }
 
 /// energy_adhesive() given \f$x\f$ only (\f$s = \sqrt{(1-x)(1+x)}\f$); on the branch pass \f$s\f$ itself.
