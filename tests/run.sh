@@ -7,13 +7,13 @@
 #     UndefinedBehaviorSanitizer, every finding fatal); build the Catch test executables and run their
 #     unit, property and precision tests (the CLI and verification scripts run in build/ only);
 #  4. build-fuzz/: clang++ libFuzzer targets (scene parser, --path reader, audit CSV reader, contact
-#     law), a bounded run of each (tests/fuzz/run_fuzz.sh).
+#     law, the extended-precision limb kernels), a bounded run of each (tests/fuzz/run_fuzz.sh).
 #  Step 2 also builds the Doxygen documentation (target docs), which fails on any warning.
 #
 # Environment:
 #   SHOCKCHAIN_SKIP_ASAN=1   skip step 3 (quick local runs; CI runs it)
 #   SHOCKCHAIN_SKIP_FUZZ=1   skip step 4 (libFuzzer build and bounded runs; CI runs it)
-#   SHOCKCHAIN_FUZZ_SECONDS  seconds per fuzz target (default 60)
+#   SHOCKCHAIN_FUZZ_SECONDS  seconds per fuzz target (default 45: five targets, CI near 20 minutes)
 #   SHOCKCHAIN_JOBS=N        parallel jobs for builds and ctest (default 2)
 # Exit status: non-zero on any failure.
 set -euo pipefail
@@ -56,8 +56,8 @@ else
   cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     -DSHOCKCHAIN_FUZZ=ON -DSHOCKCHAIN_TESTS=OFF
   stamp "build-fuzz/: build"
-  cmake --build build-fuzz -j "$jobs" --target fuzz_scene fuzz_path fuzz_history_csv fuzz_contact_law
-  stamp "build-fuzz/: bounded runs, ${SHOCKCHAIN_FUZZ_SECONDS:-60} s per target"
-  ./tests/fuzz/run_fuzz.sh build-fuzz "${SHOCKCHAIN_FUZZ_SECONDS:-60}"
+  cmake --build build-fuzz -j "$jobs" --target fuzz_scene fuzz_path fuzz_history_csv fuzz_contact_law fuzz_limb_kernels
+  stamp "build-fuzz/: bounded runs, ${SHOCKCHAIN_FUZZ_SECONDS:-45} s per target"
+  ./tests/fuzz/run_fuzz.sh build-fuzz "${SHOCKCHAIN_FUZZ_SECONDS:-45}"
 fi
 stamp "all tests passed"

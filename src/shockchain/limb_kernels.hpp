@@ -1,17 +1,16 @@
 #pragma once
 /// \file
-/// Square roots of mp50 and float128 and the mp50 first-quadrant atan2, on the significands' 64-bit
-/// limbs (docs/PERFORMANCE.md, "Extended precision: where the time goes"). cpp_bin_float arithmetic
-/// costs 70-100 ns an operation here and a soft-float binary128 one 25-30 ns, so a square root built from
-/// them (Newton in 32 extra bits for mp50; libquadmath's `sqrtq`) costs 0.3-1.4 us; the same values from
-/// integer limbs, long double approximations and an exact integer rounding test cost a fraction of that.
-/// The square roots are bitwise the correctly rounded `sqrt` (tested), by construction: the
-/// approximations only choose the candidate, the exact remainder decides it. The atan2 is a
-/// fixed-point evaluation with a stated error bound and Ziv's rounding test.
+/// Square roots and first-quadrant atan2 of mp50 and float128 on the significands' 64-bit limbs
+/// (docs/PERFORMANCE.md, "Extended precision: where the time goes"). cpp_bin_float arithmetic costs
+/// 65-100 ns an operation here and soft-float binary128 25-30 ns, so a square root built from them
+/// (Newton in 32 extra bits for mp50) or libquadmath's `sqrtq` costs 0.2-1.4 us; the same values from
+/// integer limbs, long double approximations and an exact integer rounding step cost a fraction of that.
+/// The square roots are correctly rounded by construction (tested against 100 digits): the
+/// approximations only choose the candidate, the exact remainder decides it. (`sqrtq` is not correctly
+/// rounded: see sqrt_rn().) The atan2 is a fixed-point evaluation with a derived error bound, rounded
+/// once with Ziv's test, so correctly rounded where it decides.
 
 #include "shockchain/scalar.hpp"
-
-#include <boost/multiprecision/cpp_int.hpp>
 
 #include <array>
 #include <bit>
@@ -406,12 +405,13 @@ template <std::size_t L> struct AtanTables {
     AtanTables()
     {
         using R = mp::number<mp::cpp_bin_float<320, mp::digit_base_2>, mp::et_off>;
-        const auto fixed = [](const R& v) {
-            mp::cpp_int n = floor(ldexp(v, static_cast<int>(64 * L)) + R(0.5)).template convert_to<mp::cpp_int>();
+        const auto fixed = [](const R& v) {  // v 2^(64L) rounded to an integer (exact in R), limb by limb
+            R n = floor(ldexp(v, static_cast<int>(64 * L)) + R(0.5));
             Big<L + 1> r{};
-            for (auto& l : r) {
-                l = static_cast<u64>(n & mp::cpp_int(~u64{0}));
-                n >>= 64;
+            for (std::size_t i = L + 1; i-- > 0;) {
+                const R hi = floor(ldexp(n, -static_cast<int>(64 * i)));
+                r[i] = hi.template convert_to<u64>();
+                n -= ldexp(hi, static_cast<int>(64 * i));
             }
             return r;
         };

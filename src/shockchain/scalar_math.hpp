@@ -45,15 +45,18 @@ template <class S> bool positive(const S& x)
     else return x > S(0);
 }
 
-/// \f$\sqrt{x}\f$ correctly rounded to nearest, as `std::sqrt` and Boost's `sqrt` are for every scalar:
-/// the result is bitwise that of `sqrt(x)` (tested), only faster for mp50 and float128.
+/// \f$\sqrt{x}\f$ correctly rounded to nearest, for every scalar (tested against 100 digits): `std::sqrt`
+/// for double and long double; for mp50 and float128 the limb kernels of src/shockchain/limb_kernels.hpp,
+/// limbs::sqrt_mp50() for a finite \f$x > 0\f$ and limbs::sqrt_f128() for a finite \f$x > 0\f$ (subnormals
+/// too), other arguments going to `sqrt`. Each takes a candidate root of the integer significand from
+/// long double approximations and Newton steps, and the exact integer remainder moves it to the nearest
+/// integer root: the correctly rounded value by construction.
 ///
-/// Boost's cpp_bin_float square root takes the integer square root of the shifted significand bit by
-/// bit (2.4 us for mp50 here), libquadmath's `sqrtq` about 0.35 us. For mp50 a finite \f$x > 0\f$ goes to
-/// limbs::sqrt_mp50(), for float128 a finite \f$x > 0\f$ (subnormals too) to limbs::sqrt_f128() (src/shockchain/limb_kernels.hpp):
-/// a candidate from long double approximations and Newton steps on the 64-bit limbs of the
-/// significand, then the exact integer remainder moves it to the nearest integer root, which is the
-/// correctly rounded value by construction. Other arguments go to `sqrt`.
+/// For mp50 that is Boost's `sqrt` (correctly rounded, but bit by bit: 2.9 us a call here against
+/// 0.11 us). For float128 it is not `sqrtq`: libquadmath's square root misrounds about a quarter of
+/// random arguments, by up to 0.75 ulp (verification/precision/atan2_sweep.cpp prints the count), and
+/// costs 0.21 us against 0.05 us. Every square root in src/ goes through this function, so the hot path
+/// and the closed forms the tests compare it with round alike.
 template <class S> S sqrt_rn(const S& x)
 {
     if constexpr (std::is_same_v<S, mp50>) {
