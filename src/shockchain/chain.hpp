@@ -148,7 +148,6 @@ void particle_contact_forces(const ChainModel<S>& md, ChainState<S>& st, std::si
         S* __restrict f = st.f.data();
         const S* __restrict u = st.u.data();
         for (std::size_t j = lo; j < hi; ++j) {
-            using std::sqrt;
             const S h = u[j - 1] - u[j];
             const S hp = h > S(0) ? h : S(0);
             f[j] = detail::hertz_force_c(c, hp);

@@ -48,7 +48,6 @@ inline HydraulicMode parse_hydraulic(const std::string& s)
 /// Resolve a scene into a RunSetup; InputError for inconsistent keys.
 template <class S> RunSetup<S> make_setup(const Scene& sc)
 {
-    using std::sqrt;
     RunSetup<S> r;
     auto& md = r.model;
     md.n = static_cast<int>(sc.integer("chain.count"));
@@ -296,7 +295,6 @@ template <class S>
 RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::atomic<bool>* interrupted,
                     const Progress& progress)
 {
-    using std::sqrt;
     const auto& md = r.model;
     const std::size_t n = static_cast<std::size_t>(md.n);
     const double dt_d = to_double(md.dt);

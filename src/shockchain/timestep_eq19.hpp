@@ -13,7 +13,6 @@ namespace shockchain {
 /// \param k contact stiffness, eq. (10) [N/m]
 template <class S> S dt_eq19(const S& f_t, const S& m, const S& k)
 {
-    using std::sqrt;
     return f_t * sqrt_rn(m / k);
 }
 

@@ -11,7 +11,6 @@ namespace shockchain::adhesion {
 /// \param w work of adhesion [J/m^2] \param E_star [Pa] \return \f$A\f$ [N m^{-3/2}]
 template <class S> S coefficient(const S& w, const S& E_star)
 {
-    using std::sqrt;
     return S(2) * sqrt_rn(S(2) * pi<S>() * w * E_star);
 }
 
@@ -28,7 +27,6 @@ template <class S> S force(const S& A, const S& a)
 /// Derivative of force() with respect to the contact radius: \f$-\tfrac32 A a^{1/2}\f$.
 template <class S> S dforce_da(const S& A, const S& a)
 {
-    using std::sqrt;
     return -S(3) / S(2) * A * sqrt_rn(a);
 }
 
@@ -37,7 +35,6 @@ template <class S> S dforce_da(const S& A, const S& a)
 /// \f[ \int_0^h -A(\beta R_0 h')^{3/4}\,dh' = -\tfrac47 A (\beta R_0)^{3/4} h^{7/4} \f]
 template <class S> S loading_energy(const S& A, const S& beta_R0, const S& h)
 {
-    using std::sqrt;
     const S q = sqrt_rn(beta_R0 * h);  // the contact radius a
     return -S(4) / S(7) * A * q * sqrt_rn(q) * h;
 }

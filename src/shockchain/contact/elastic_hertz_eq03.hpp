@@ -12,7 +12,6 @@ namespace shockchain::hertz {
 /// \return \f$F_e\f$ [N], compression positive.
 template <class S> S force(const S& E_star, const S& R0, const S& h)
 {
-    using std::sqrt;
     return S(4) / S(3) * E_star * sqrt_rn(R0 * h) * h;
 }
 
@@ -33,7 +32,6 @@ template <class S> S stiffness(const S& E_star, const S& R0, const S& h)
 /// \f[ U_e = \int_0^h F_e\,dh' = \tfrac{8}{15} E^* \sqrt{R_0}\, h^{5/2} \f]
 template <class S> S energy(const S& E_star, const S& R0, const S& h)
 {
-    using std::sqrt;
     return S(8) / S(15) * E_star * sqrt_rn(R0 * h) * h * h;
 }
 

@@ -13,7 +13,6 @@ namespace shockchain::storakers {
 template <class S> S eta(const S& M, const S& c2, const S& sigma0, const S& R0)
 {
     using std::pow;
-    using std::sqrt;
     const S c = sqrt_rn(c2);
     return pow(S(2), S(1) - M / S(2)) * pow(S(3), S(1) - M) * pi<S>() * pow(c, S(2) + M) * sigma0 *
            pow(R0, S(1) - M / S(2));
@@ -53,7 +52,6 @@ template <class S> S force(const S& c2, const S& sigma_y, const S& R0, const S& 
 /// \f[ a = \sqrt{2 c^2 R_0 h} \f]
 template <class S> S contact_radius(const S& c2, const S& R0, const S& h)
 {
-    using std::sqrt;
     return sqrt_rn(S(2) * c2 * R0 * h);
 }
 

@@ -99,7 +99,6 @@ template <class S> struct ContactLaw {
         two_c2_R0 = S(2) * p.c2 * p.R0;
         beta_el_R0 = p.adhesion_radius == AdhesionRadius::plastic ? two_c2_R0 : p.R0;
         delta_per_a0 = S(2) * p.p0 / p.E_star;
-        using std::sqrt;
         hertz_c = S(4) / S(3) * p.E_star * sqrt_rn(p.R0);
         h_y = storakers::yield_overlap(p.E_star, p.c2, p.sigma_y, p.R0);
         // Net-force rule with the literal radii: for small h the plastic adhesion term
@@ -302,7 +301,6 @@ template <class S> S contact_radius(const ContactLaw<S>& law, const ContactHisto
 template <class S>
 S stiffness(const ContactLaw<S>& law, const ContactHistory<S>& c, const S& h, bool repulsive_only = false)
 {
-    using std::sqrt;
     const bool adh = law.p.adhesion && !repulsive_only;
     switch (c.regime) {
     case Regime::separated:
@@ -393,7 +391,6 @@ template <class S> ContactEnergy<S> energy(const ContactLaw<S>& law, const Conta
 /// \f[ \Delta F = F_p(h_y^+) - F_e(h_y^-) = -A\left[(2c^2R_0h_y)^{3/4} - (R_0h_y)^{3/4}\right] \f]
 template <class S> S yield_force_jump(const ContactLaw<S>& law)
 {
-    using std::sqrt;
     if (!law.p.adhesion || law.h_y == S(0)) return S(0);
     const S ap = sqrt_rn(law.two_c2_R0 * law.h_y), ae = sqrt_rn(law.beta_el_R0 * law.h_y);
     return -law.A * (ap * sqrt_rn(ap) - ae * sqrt_rn(ae));

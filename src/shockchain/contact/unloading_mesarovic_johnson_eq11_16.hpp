@@ -29,7 +29,6 @@ template <class S> S opening_overlap(const S& h0, const S& p0, const S& a0, cons
 /// \f[ h_u = \frac{2 p_0 a_0}{E^*}\sqrt{1-\left(\frac{a}{a_0}\right)^2} \f]
 template <class S> S recovered_indentation(const S& p0, const S& a0, const S& E_star, const S& a)
 {
-    using std::sqrt;
     const S x = a / a0;
     return recoverable_indentation(p0, a0, E_star) * sqrt_rn((S(1) - x) * (S(1) + x));
 }
@@ -158,7 +157,6 @@ template <class S> S chi(const S& w, const S& E_star, const S& p0, const S& a0)
 /// with \f$F_0 = \pi p_0 a_0^2\f$ the repulsive force at the end of plastic loading. Equal to eq. (15)/\f$F_0\f$.
 template <class S> S force_ratio(const S& chi_, const S& x, const S& s)
 {
-    using std::sqrt;
     const S two_over_pi = S(2) / pi<S>();
     return two_over_pi * g_bracket(x, s) - S(4) * sqrt_rn((S(1) - two_over_pi) * chi_ / pi<S>()) * x * sqrt_rn(x);
 }
@@ -172,7 +170,6 @@ template <class S> S stiffness_repulsive(const S& E_star, const S& a) { return S
 /// It diverges like \f$a^{-1/2}\f$ as the contact opens (\f$x \to 0\f$).
 template <class S> S stiffness_adhesive(const S& A, const S& E_star, const S& p0, const S& a0, const S& x, const S& s)
 {
-    using std::sqrt;
     if (A == S(0)) return S(0);
     return -S(3) / S(4) * A * E_star * s * sqrt_rn(a0) / (p0 * sqrt_rn(x));
 }
@@ -217,7 +214,6 @@ template <class S> S energy_repulsive(const S& p0, const S& a0, const S& delta, 
 /// \f$z = x^2\f$ rounded from \f$s\f$ would carry an error amplified by \f$dB/dz \propto 1/s\f$ as \f$h \to h_0\f$.
 template <class S> S energy_adhesive(const S& A, const S& a0, const S& delta, const S& x, const S& s)
 {
-    using std::sqrt;
     if (A == S(0) || x == S(0)) return S(0);
     // Evaluated in S itself (no promotion of double to long double: the ledger calls this per frame).
     using namespace boost::math::policies;
