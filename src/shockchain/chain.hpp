@@ -15,6 +15,7 @@
 #include "shockchain/timestep_eq19.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -37,11 +38,88 @@ template <class S> struct ChainModel {
     S dt;                       ///< time step [s]
 };
 
+/// The histories of the contacts of a chain. For double they are stored as a structure of arrays: the
+/// chain kernel (detail::general_law_lanes()) runs over them with no branch and vectorises, which an array
+/// of ContactHistory structs (mixed 1- and 8-byte fields) prevents. The regime, yielded and opened flags
+/// of a contact share one 64-bit word (the lane width of the doubles beside it), so that the memory per
+/// contact is that of the struct, 32 bytes. The other scalar types evaluate update() one contact at a
+/// time and keep the array of structs (there the copies in and out of a structure of arrays cost long
+/// double 10 % of its paper bench). Read a contact with operator[] (a copy), write it with set().
+template <class S> class ContactHistories {
+public:
+    using word = std::uint64_t;
+    static constexpr bool soa = std::is_same_v<S, double>;  ///< the structure of arrays (else items)
+    static constexpr word regime_mask = 0xff;     ///< bits 0-7: the Regime
+    static constexpr word yielded_bit = 1u << 8;  ///< bit 8: ContactHistory::yielded
+    static constexpr word opened_bit = 1u << 9;   ///< bit 9: ContactHistory::opened
+
+    std::size_t size() const { return soa ? flags.size() : items.size(); }
+    void assign(std::size_t n, const ContactHistory<S>& c)
+    {
+        if constexpr (soa) {
+            flags.assign(n, pack(c));
+            h0.assign(n, c.h0);
+            a0.assign(n, c.a0);
+            h_prev.assign(n, c.h_prev);
+        } else {
+            items.assign(n, c);
+        }
+    }
+    /// Contact \p j, a copy (const, so that an assignment to it does not compile: use set()).
+    const ContactHistory<S> operator[](std::size_t j) const
+    {
+        if constexpr (soa) {
+            const word w = flags[j];
+            return ContactHistory<S>{static_cast<Regime>(w & regime_mask), (w & yielded_bit) != 0,
+                                     (w & opened_bit) != 0, h0[j], a0[j], h_prev[j]};
+        } else {
+            return items[j];
+        }
+    }
+    void set(std::size_t j, const ContactHistory<S>& c)
+    {
+        if constexpr (soa) {
+            flags[j] = pack(c);
+            h0[j] = c.h0;
+            a0[j] = c.a0;
+            h_prev[j] = c.h_prev;
+        } else {
+            items[j] = c;
+        }
+    }
+    /// update() on contact \p j: the force at overlap \p h, the history advanced.
+    template <bool WithStiffness> S update(std::size_t j, const ContactLaw<S>& law, const S& h, S* k_rep)
+    {
+        if constexpr (soa) {
+            ContactHistory<S> c = (*this)[j];
+            const S F = shockchain::update<WithStiffness>(law, c, h, k_rep);
+            set(j, c);
+            return F;
+        } else {
+            return shockchain::update<WithStiffness>(law, items[j], h, k_rep);
+        }
+    }
+
+    // The structure of arrays (double only).
+    std::vector<word> flags;  ///< regime, yielded, opened (the masks above)
+    std::vector<S> h0;        ///< ContactHistory::h0 [m]
+    std::vector<S> a0;        ///< ContactHistory::a0 [m]
+    std::vector<S> h_prev;    ///< ContactHistory::h_prev [m]
+    // The array of structs (the other types).
+    std::vector<ContactHistory<S>> items;  ///< per contact
+
+private:
+    static word pack(const ContactHistory<S>& c)
+    {
+        return static_cast<word>(c.regime) | (word(c.yielded) << 8) | (word(c.opened) << 9);
+    }
+};
+
 /// State of a chain at a full time step.
 template <class S> struct ChainState {
     std::vector<S> u, v, F;                 ///< particle displacement [m], velocity [m/s], net force [N]
     S uH = S(0), vH = S(0), FH = S(0);      ///< hammer displacement, velocity, net force
-    std::vector<ContactHistory<S>> hist;    ///< per contact, 0..N
+    ContactHistories<S> hist;               ///< per contact, 0..N
     std::vector<S> f;                       ///< contact force [N], 0..N
     std::vector<S> k_rep;                   ///< repulsive contact stiffness [N/m] (stability monitor), 0..N
     bool hydraulic_on = true;
@@ -85,53 +163,187 @@ template <class S> void refresh_regimes(const ChainModel<S>& md, ChainState<S>& 
     if (!hertz_fast_path(md)) return;
     for (std::size_t j = 1; j < static_cast<std::size_t>(md.n); ++j) {
         const S h = st.u[j - 1] - st.u[j];
-        st.hist[j].regime = h > S(0) ? Regime::elastic : Regime::separated;
-        st.hist[j].h_prev = h;
+        ContactHistory<S> c = st.hist[j];
+        c.regime = h > S(0) ? Regime::elastic : Regime::separated;
+        c.h_prev = h;
+        st.hist.set(j, c);
     }
 }
 
 namespace detail {
-/// The particle contacts \f$j \in [lo, hi)\f$ of the general law (not the Hertz fast path), in blocks;
-/// see particle_contact_forces().
+/// The virgin elastic branch of update() (as update_deferred() evaluates it, with detail::elastic_force())
+/// on the contacts \f$j \in [b, e)\f$, with no branch: general_law_block() takes it for a block in which
+/// no contact has yielded or yields now (block_all_virgin()), and for every block of the Hertz model with
+/// adhesion. Out of line, as general_law_lanes().
+template <bool Monitor, bool Adhesion, class S>
+[[gnu::noinline]] void elastic_lanes(const ContactLaw<S>& pp, const S* __restrict u, S* __restrict f, S* __restrict kr,
+                                     std::uint64_t* __restrict fl, S* __restrict HP, std::size_t b, std::size_t e)
+{
+    using H = ContactHistories<S>;
+    using word = typename H::word;
+    const S c = pp.hertz_c, A = pp.A, beta_R0 = pp.beta_el_R0, E_star = pp.p.E_star, R0 = pp.p.R0;
+    constexpr word w_sep = static_cast<word>(Regime::separated), w_el = static_cast<word>(Regime::elastic);
+    for (std::size_t j = b; j < e; ++j) {
+        const S h = u[j - 1] - u[j];
+        const bool loaded = positive(h);
+        S F = hertz_force_c(c, h);
+        if constexpr (Adhesion) F += adhesion::force(A, hertz::contact_radius(beta_R0, h));
+        f[j] = loaded ? F : S(0);
+        if constexpr (Monitor) kr[j] = loaded ? hertz::stiffness(E_star, R0, h) : S(0);
+        fl[j] = (fl[j] & ~H::regime_mask) | (loaded ? w_el : w_sep);
+        HP[j] = h;
+    }
+}
+
+/// Whether every contact of \f$[b, e)\f$ is on the virgin branch of update_deferred() at the current
+/// overlaps: none has yielded, and \f$h \le 0\f$ or \f$h < h_y\f$ for each.
+template <class S>
+bool block_all_virgin(const ContactLaw<S>& pp, const S* __restrict u, const std::uint64_t* __restrict fl, std::size_t b,
+                      std::size_t e)
+{
+    std::uint64_t yielded = 0, virgin = 1;
+    for (std::size_t j = b; j < e; ++j) yielded |= fl[j] & ContactHistories<S>::yielded_bit;
+    if (yielded != 0) return false;
+    for (std::size_t j = b; j < e; ++j) {
+        const S h = u[j - 1] - u[j];
+        const bool not_loaded = le(h, S(0)), below_yield = lt(h, pp.h_y);
+        virgin &= std::uint64_t(not_loaded || below_yield);
+    }
+    return virgin != 0;
+}
+
+/// The particle contacts \f$j \in [lo, hi)\f$ of the general law (not the Hertz fast path), in blocks of
+/// 256; see particle_contact_forces(). For the elastoplastic model, each block takes two passes:
+/// 1. one loop over its contacts with no branch, which g++ vectorises for double (AVX-512 here): every
+///    contact evaluates the operations of update() on the plastic branch and on the branch of eq. (15),
+///    sharing their square roots (the argument of the first is \f$2c^2R_0h\f$, eq. (9), or
+///    \f$(1-s)(1+s)\f$, eqs. (13)-(14); that of the second the contact radius \f$a_0\f$ or \f$a_0x\f$ of the
+///    adhesion term), and selects the result of its branch: the force, the stiffness, the regime label,
+///    \f$h_0\f$, \f$a_0\f$, opened at \f$s \ge 1\f$ (update_deferred(), plastic_values(), unloading_values(),
+///    unloading_fixup() for an opening contact). A contact that needs more is marked;
+/// 2. the marked ones, if any: the virgin elastic branch (eq. (3), detail::elastic_force()) and eq. (15)
+///    where its bracket takes the series (unloading::force()), one contact at a time.
+///
+/// The operations of update() on the same values, so the same bits (tests/chain/test_chain_kernel.cpp).
+/// The other models (Hertz with adhesion, the linear plastic model) call update() per contact.
+/// Pass 1 of general_law_block() on the contacts \f$j \in [b, e)\f$ (\f$e - b \le 256\f$): \p mark[j - b] is 1
+/// for a virgin elastic contact, 2 for eq. (15) in its series, 0 otherwise; returns the OR of the marks.
+/// Out of line: inlined into the block loop, g++ 12 no longer vectorises it (it threads the branches).
+template <bool Monitor, bool Adhesion, class S>
+[[gnu::noinline]] std::uint64_t general_law_lanes(const ContactLaw<S>& pp, const S* __restrict u, S* __restrict f,
+                                                  S* __restrict kr, std::uint64_t* __restrict fl, S* __restrict H0,
+                                                  S* __restrict A0, S* __restrict HP, std::size_t b, std::size_t e,
+                                                  std::uint64_t* __restrict mark)
+{
+    using H = ContactHistories<S>;
+    using word = typename H::word;
+    const S h_y = pp.h_y, two_c2_R0 = pp.two_c2_R0, k_pl = pp.k, A = pp.A, dpa = pp.delta_per_a0, p0 = pp.p.p0;
+    const S E_star = pp.p.E_star, sixteenth = S(1) / S(16);  // closed_form(x): x^2 >= 1/16
+    constexpr word w_sep = static_cast<word>(Regime::separated), w_el = static_cast<word>(Regime::elastic),
+                   w_pl = static_cast<word>(Regime::plastic), w_un = static_cast<word>(Regime::unloading),
+                   w_re = static_cast<word>(Regime::reloading), w_op = static_cast<word>(Regime::open);
+    word any = 0;
+    // & and | of bools, not && and ||: the loop has no branch. (g++ 12 vectorises it in this form; with the
+    // comparisons named first it finds control flow again. clang warns about the form, hence the pragma.)
+#ifdef __clang__
+#pragma clang diagnostic push
+#pragma clang diagnostic ignored "-Wbitwise-instead-of-logical"
+#endif
+    for (std::size_t j = b; j < e; ++j) {
+        const S h = u[j - 1] - u[j];
+        const word w = fl[j], r = w & H::regime_mask;
+        const bool yielded = (w & H::yielded_bit) != 0;
+        const S h0 = H0[j], a0 = A0[j], h_prev = HP[j];
+        // update_deferred(): virgin below h_y, plastic when yielding now or at or beyond h0, else eq. (15).
+        const bool virgin = (!yielded) & (le(h, S(0)) | lt(h, h_y));
+        const bool plastic = (!virgin) & ((!yielded) | ge(h, h0));
+        const bool between = (!virgin) & (!plastic);
+        // unloading_values(): s, and x = a/a0 (eqs. (13)-(14)); plastic_values(): a0 by eq. (9). One root.
+        const S s = (h0 - h) / (dpa * a0);
+        const S q = sqrt_rn(plastic ? two_c2_R0 * h : (S(1) - s) * (S(1) + s));
+        const S a = plastic ? q : a0 * q;  // the contact radius of the branch
+        S F_pl = k_pl * h, F_un = unloading::force_repulsive_closed(p0, a0, q, s);
+        if constexpr (Adhesion) {
+            const S F_ad = adhesion::force(A, a);
+            F_pl += F_ad;
+            F_un += F_ad;
+        }
+        const bool opens = between & ge(s, S(1));                             // unloading_fixup(): open
+        const bool series = between & (!ge(s, S(1))) & lt(q * q, sixteenth);  // !closed_form(x)
+        const bool elastic = virgin & positive(h);
+        // The labels of update_deferred() and unloading_fixup().
+        const word same = r == w_pl ? w_un : r;
+        const word rose = (gt(h, h_prev) | (r == w_op)) ? w_re : same;
+        const word label = lt(h, h_prev) ? w_un : rose;
+        word regime = plastic ? w_pl : label;
+        regime = opens ? w_op : regime;
+        regime = virgin ? (elastic ? w_el : w_sep) : regime;
+        fl[j] = regime | (w & (H::yielded_bit | H::opened_bit)) | (word(!virgin) << 8) | (word(opens) << 9);
+        H0[j] = plastic ? h : h0;
+        A0[j] = plastic ? q : a0;
+        HP[j] = h;
+        const bool no_force = virgin | opens;
+        f[j] = no_force ? S(0) : (plastic ? F_pl : F_un);
+        if constexpr (Monitor) kr[j] = no_force ? S(0) : unloading::stiffness_repulsive(E_star, a);
+        const word m = word(elastic) | (word(series) << 1);
+        mark[j - b] = m;
+        any |= m;
+    }
+#ifdef __clang__
+#pragma clang diagnostic pop
+#endif
+    return any;
+}
+
+/// The particle contacts \f$j \in [lo, hi)\f$ of the general law (not the Hertz fast path), in blocks of
+/// 256; see particle_contact_forces(). For the elastoplastic model, each block takes two passes:
+/// 1. general_law_lanes(): one loop over its contacts with no branch, which g++ vectorises for double
+///    (AVX-512 here). Every contact evaluates the operations of update() on the plastic branch and on the
+///    branch of eq. (15), sharing their square roots (the argument of the first is \f$2c^2R_0h\f$, eq. (9),
+///    or \f$(1-s)(1+s)\f$, eqs. (13)-(14); that of the second the contact radius \f$a_0\f$ or \f$a_0x\f$ of
+///    the adhesion term), and selects the result of its branch: the force, the stiffness, the regime
+///    label, \f$h_0\f$, \f$a_0\f$, and opened at \f$s \ge 1\f$ (update_deferred(), plastic_values(),
+///    unloading_values(), unloading_fixup() for an opening contact). A contact that needs more is marked;
+/// 2. the marked ones, if any: the virgin elastic branch (eq. (3), detail::elastic_force()) and eq. (15)
+///    where its bracket takes the series (unloading::force()), one contact at a time.
+///
+/// The operations of update() on the same values, so the same bits (tests/chain/test_chain_kernel.cpp).
+/// The other models (Hertz with adhesion, the linear plastic model), and the scalar types other than
+/// double (whose histories are an array of structs, ContactHistories), call update() per contact.
 template <bool Monitor, bool Adhesion, class S>
 void general_law_block(const ContactLaw<S>& pp, ChainState<S>& st, std::size_t lo, std::size_t hi)
 {
-    constexpr std::size_t block = 256;
-    // Plastic contacts: overlap, index; a0, force, stiffness. Unloading ones: overlap, h0, a0, index; s, x, force, stiffness.
-    S hp[block], a0p[block], fp[block], kp[block];
-    S hu[block], h0u[block], a0u[block], su[block], xu[block], fu[block], ku[block];
-    std::uint32_t jp[block], ju[block];
-    for (std::size_t b = lo; b < hi; b += block) {
-        const std::size_t e = std::min(hi, b + block);
-        std::size_t mp = 0, mu = 0;
-        for (std::size_t j = b; j < e; ++j) {
-            const S h = st.u[j - 1] - st.u[j];
-            ContactHistory<S>& c = st.hist[j];
-            const Pending p = update_deferred<Monitor>(pp, c, h, st.f[j], &st.k_rep[j]);
-            // Append j to its list without a branch: write the slot, advance the count if it belongs there.
-            hp[mp] = h;
-            jp[mp] = static_cast<std::uint32_t>(j);
-            mp += p == Pending::plastic;
-            hu[mu] = h;
-            h0u[mu] = c.h0;
-            a0u[mu] = c.a0;
-            ju[mu] = static_cast<std::uint32_t>(j);
-            mu += p == Pending::unloading;
-        }
-        for (std::size_t k = 0; k < mp; ++k) plastic_values<Adhesion, Monitor>(pp, hp[k], a0p[k], fp[k], kp[k]);
-        for (std::size_t k = 0; k < mu; ++k)
-            unloading_values<Adhesion, Monitor>(pp, hu[k], h0u[k], a0u[k], su[k], xu[k], fu[k], ku[k]);
-        for (std::size_t k = 0; k < mp; ++k) {
-            const std::size_t j = jp[k];
-            st.hist[j].a0 = a0p[k];
-            st.f[j] = fp[k];
-            if constexpr (Monitor) st.k_rep[j] = kp[k];
-        }
-        for (std::size_t k = 0; k < mu; ++k) {
-            const std::size_t j = ju[k];
-            st.f[j] = fu[k];
-            if constexpr (Monitor) st.k_rep[j] = ku[k];
-            if (needs_fixup(su[k], xu[k])) unloading_fixup<Monitor>(pp, st.hist[j], su[k], xu[k], st.f[j], &st.k_rep[j]);
+    ContactHistories<S>& H = st.hist;
+    const bool elastoplastic = pp.p.model == ContactModel::elastoplastic;
+    if (!ContactHistories<S>::soa || (!elastoplastic && pp.p.model != ContactModel::hertz)) {
+        for (std::size_t j = lo; j < hi; ++j)
+            st.f[j] = H.template update<Monitor>(j, pp, st.u[j - 1] - st.u[j], &st.k_rep[j]);
+        return;
+    }
+    if constexpr (ContactHistories<S>::soa) {
+        constexpr std::size_t block = 256;
+        std::uint64_t mark[block];
+        for (std::size_t b = lo; b < hi; b += block) {
+            const std::size_t e = std::min(hi, b + block);
+            if (!elastoplastic || block_all_virgin(pp, st.u.data(), H.flags.data(), b, e)) {
+                elastic_lanes<Monitor, Adhesion>(pp, st.u.data(), st.f.data(), st.k_rep.data(), H.flags.data(),
+                                                 H.h_prev.data(), b, e);
+                continue;
+            }
+            if (general_law_lanes<Monitor, Adhesion>(pp, st.u.data(), st.f.data(), st.k_rep.data(), H.flags.data(),
+                                                     H.h0.data(), H.a0.data(), H.h_prev.data(), b, e, mark) == 0)
+                continue;
+            for (std::size_t j = b; j < e; ++j) {
+                if (mark[j - b] == 0) continue;
+                const S h = H.h_prev[j];
+                if (mark[j - b] == 1) {
+                    st.f[j] = elastic_force(pp, h);
+                    if constexpr (Monitor) st.k_rep[j] = hertz::stiffness(pp.p.E_star, pp.p.R0, h);
+                } else {
+                    const S a0 = H.a0[j], s = (H.h0[j] - h) / (pp.delta_per_a0 * a0);
+                    st.f[j] = unloading::force(pp.p.p0, a0, pp.A, unloading::x_of_s(s), s);
+                }
+            }
         }
     }
 }
@@ -154,22 +366,19 @@ void particle_contact_forces(const ChainModel<S>& md, ChainState<S>& st, std::si
             if constexpr (Monitor) st.k_rep[j] = two_E * sqrt_rn(R0 * hp);  // hertz::stiffness
         }
     } else {
-        // update() in three passes over blocks of contacts (general_law_block): the branches, labels and
-        // h0 one contact at a time (update_deferred); then the square roots, divisions and arctangents of
-        // the block's plastic contacts and of its contacts on eq. (15) (most contacts of a compacted chain)
-        // in two loops without branches, which vectorise for double (plastic_values, unloading_values);
-        // then the scatter, and the few that opened or take the series (unloading_fixup). The same
-        // operations on the same values as update(), so the same bits (tests/chain/test_chain_kernel.cpp).
-        // Only where it vectorises. Long double, float128 and mp50 call update() per contact, the same
-        // pieces for one contact and the same bits (tested for float128 both ways). For them the blocks
-        // made no measurable difference (the time is in their arithmetic): 0.90-0.97x for long double,
-        // 0.94-1.00x for float128, 1.01-1.07x for mp50, in two sets of 5 interleaved runs of 2e4 paper steps.
+        // update() for a block of contacts at a time, in one loop without branches that vectorises for
+        // double (general_law_block), then the few contacts on the virgin elastic branch or the series of
+        // eq. (15). The same operations on the same values as update(), so the same bits
+        // (tests/chain/test_chain_kernel.cpp). Only where it vectorises: long double, float128 and mp50 call
+        // update() per contact (for them an earlier block kernel made no measurable difference, the time
+        // being in their arithmetic: 0.90-0.97x for long double, 0.94-1.00x for float128, 1.01-1.07x for
+        // mp50, in two sets of 5 interleaved runs of 2e4 paper steps).
         if constexpr (std::is_same_v<S, double>) {
             if (pp.p.adhesion) general_law_block<Monitor, true>(pp, st, lo, hi);
             else general_law_block<Monitor, false>(pp, st, lo, hi);
         } else {
             for (std::size_t j = lo; j < hi; ++j)
-                st.f[j] = update<Monitor>(pp, st.hist[j], st.u[j - 1] - st.u[j], &st.k_rep[j]);
+                st.f[j] = st.hist.template update<Monitor>(j, pp, st.u[j - 1] - st.u[j], &st.k_rep[j]);
         }
     }
 }
@@ -177,7 +386,7 @@ void particle_contact_forces(const ChainModel<S>& md, ChainState<S>& st, std::si
 /// Force of the tool contact (contact 0) and the hammer's net force: hydraulic force minus it.
 template <bool Monitor, class S> void tool_force(const ChainModel<S>& md, ChainState<S>& st)
 {
-    st.f[0] = md.hammer ? update<Monitor>(md.tool, st.hist[0], st.uH - st.u[0], &st.k_rep[0]) : S(0);
+    st.f[0] = md.hammer ? st.hist.template update<Monitor>(0, md.tool, st.uH - st.u[0], &st.k_rep[0]) : S(0);
     st.FH = (st.hydraulic_on ? md.P : S(0)) - st.f[0];
 }
 
@@ -185,7 +394,7 @@ template <bool Monitor, class S> void tool_force(const ChainModel<S>& md, ChainS
 template <bool Monitor, class S> void wall_force(const ChainModel<S>& md, ChainState<S>& st)
 {
     const std::size_t n = static_cast<std::size_t>(md.n);
-    st.f[n] = md.wall ? update<Monitor>(md.wall_law, st.hist[n], st.u[n - 1], &st.k_rep[n]) : S(0);
+    st.f[n] = md.wall ? st.hist.template update<Monitor>(n, md.wall_law, st.u[n - 1], &st.k_rep[n]) : S(0);
 }
 
 /// Net forces \f$\bar F_i = f_i - f_{i+1}\f$ of the particles \f$i \in [lo, hi)\f$.

@@ -99,8 +99,10 @@ TEMPLATE_TEST_CASE("advance() gives the bits of verlet_step() per step", "[prope
         if (std::string(cs.name).rfind("paper, ", 0) == 0) {
             // The comparison covered the history branches: some contact has yielded and is on eq. (15).
             bool unloading = false;
-            for (const auto& h : ref.hist)
+            for (std::size_t j = 0; j < ref.hist.size(); ++j) {
+                const ContactHistory<S> h = ref.hist[j];
                 unloading = unloading || (h.yielded && (h.regime == Regime::unloading || h.regime == Regime::reloading));
+            }
             REQUIRE(unloading);
         }
     }

@@ -2,11 +2,12 @@
 /// The general-law chain kernel, detail::general_law_block() behind detail::particle_contact_forces()
 /// (src/shockchain/chain.hpp), against update() (src/shockchain/contact/regime.hpp): for every contact j of
 /// [lo, hi) the force, the stiffness (with Monitor) and every field of the history are those of update() on
-/// a copy of the same starting history, and contacts outside [lo, hi) are untouched. The kernel regroups
-/// update() (update_deferred() per contact; plastic_values() and unloading_values() over compacted lists;
-/// unloading_fixup() for the contacts that opened or take the series), never an operation: the same
-/// operations on the same values, so the claim is exact equality of the bit patterns, with no tolerance.
-/// A skipped correction or one reordered product would show here.
+/// a copy of the same starting history, and contacts outside [lo, hi) are untouched. The kernel evaluates
+/// the operations of update() for a block of contacts at once (general_law_lanes(): both the plastic and
+/// the eq. (15) branch for every contact, selecting the result of its own branch and its labels; then the
+/// virgin elastic contacts and those whose bracket takes its series, one at a time), never a different
+/// operation: the same operations on the same values, so the claim is exact equality of the bit patterns,
+/// with no tolerance. A skipped correction, a wrong select or one reordered product would show here.
 ///
 /// update() shares those pieces with the kernel, so it is held bitwise to branchwise_update() below, the
 /// law as it was written before the rearrangement (one branch per regime, with the scalar functions of
@@ -274,7 +275,9 @@ public:
     }
 
     /// A chain of \p n particles: displacements, histories of contacts 1..n-1, untouched_f/k elsewhere.
-    ChainState<S> state(int n)
+    /// Contacts 1..virgin_prefix-1 are virgin at h < 0, h = 0 and 0 < h < h_y in turn (the kernel's
+    /// all-virgin blocks), the others of every kind.
+    ChainState<S> state(int n, std::size_t virgin_prefix = 0)
     {
         const std::size_t N = static_cast<std::size_t>(n);
         ChainState<S> st;
@@ -292,14 +295,19 @@ public:
         std::size_t next = 0;
         for (std::size_t j = 1; j < N; ++j) {
             const S up = st.u[j - 1];
+            if (j < virgin_prefix) {
+                constexpr Kind virgin_kinds[] = {Kind::virgin_negative, Kind::virgin_zero, Kind::virgin_elastic};
+                st.hist.set(j, make(virgin_kinds[j % 3], up, st.u[j]));
+                continue;
+            }
             const Kind k = kinds[next];
             if (exact(k) && up != S(0)) {  // a contact at h = u[j-1] that brings u back to 0
                 st.u[j] = S(0);
-                st.hist[j] = reset(up);
+                st.hist.set(j, reset(up));
                 continue;
             }
             ++next;
-            st.hist[j] = make(k, up, st.u[j]);
+            st.hist.set(j, make(k, up, st.u[j]));
         }
         return st;
     }
@@ -539,8 +547,9 @@ template <class S> void require_every_path(const ContactLaw<S>& law, const Chain
 // The checks.
 
 /// The kernel on [lo, hi) of a copy of \p st0 against update<Monitor>() per contact: with \p direct,
-/// general_law_block() itself (the chain calls it for double only; the other types call update() per
-/// contact, and it is checked for them too), otherwise particle_contact_forces(), the chain's entry.
+/// general_law_block() itself (the chain calls it for double only; for the other types, whose histories
+/// are an array of structs, it calls update() per contact, and that is checked too), otherwise
+/// particle_contact_forces(), the chain's entry.
 template <bool Monitor, class S>
 std::string kernel_against_update(const ChainModel<S>& md, const ChainState<S>& st0, std::size_t lo, std::size_t hi,
                                   bool direct)
@@ -605,12 +614,24 @@ TEMPLATE_TEST_CASE("general_law_block gives the bits of update() for every conta
         REQUIRE(!hertz_fast_path(md));
         const ChainState<S> st0 = Generator<S>(nl.law, seed++).state(n_particles);
         require_every_path(nl.law, st0);
+        // The same with contacts 1..299 virgin: the blocks from lo = 1 and lo = 37 are all virgin and take
+        // elastic_lanes() (for a law with h_y > 0, where 0 < h < h_y exists), the next ones not.
+        const ChainState<S> st_virgin = Generator<S>(nl.law, seed++).state(n_particles, 300);
+        if constexpr (std::is_same_v<S, double>) {
+            if (nl.law.p.model == ContactModel::elastoplastic && nl.law.h_y > S(0)) {
+                CHECK(detail::block_all_virgin(nl.law, st_virgin.u.data(), st_virgin.hist.flags.data(), 1, 257));
+                CHECK(!detail::block_all_virgin(nl.law, st_virgin.u.data(), st_virgin.hist.flags.data(), 257, 513));
+            }
+        }
         for (const auto& [lo, hi] : ranges) {
             INFO("[lo, hi) = [" << lo << ", " << hi << ")");
             for (const bool direct : {true, false}) {
                 INFO((direct ? "general_law_block()" : "particle_contact_forces()"));
                 CHECK(kernel_against_update<false>(md, st0, lo, hi, direct) == "");
                 CHECK(kernel_against_update<true>(md, st0, lo, hi, direct) == "");
+                INFO("contacts 1..299 virgin");
+                CHECK(kernel_against_update<false>(md, st_virgin, lo, hi, direct) == "");
+                CHECK(kernel_against_update<true>(md, st_virgin, lo, hi, direct) == "");
             }
         }
     }
@@ -643,7 +664,7 @@ template <class S> One<S> one_contact(const ContactLaw<S>& law, const ContactHis
     st.u = {S(0), -h};
     REQUIRE(st.u[0] - st.u[1] == h);
     st.hist.assign(3, ContactHistory<S>{});
-    st.hist[1] = c0;
+    st.hist.set(1, c0);
     st.f.assign(3, untouched_f<S>());
     st.k_rep.assign(3, untouched_k<S>());
     detail::particle_contact_forces<true>(md, st, 1, 2);

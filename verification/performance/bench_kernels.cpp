@@ -71,8 +71,8 @@ template <class S> void chain_run(benchmark::State& state, bool hertz, long long
 /// The general-law kernel of the chain on its plastic or unloading branch only: a chain of 257 particles
 /// whose 256 particle contacts first load plastically to h0_j = 1 um (1 + j/512), then (unloading case)
 /// sit between the opening overlap and h0, x^2 >= 1/16 (the closed form of eq. (15)); one iteration is
-/// particle_contact_forces() over the 256 contacts at fixed positions (update_deferred() per contact,
-/// then the vectorised pass; at h = h0 a plastic contact stays plastic). Items: contact evaluations.
+/// particle_contact_forces() over the 256 contacts at fixed positions (the vectorised pass of
+/// general_law_lanes(); at h = h0 a plastic contact stays plastic). Items: contact evaluations.
 void block_kernel(benchmark::State& state)
 {
     const bool unload = state.range(0) == case_unloading;

@@ -156,10 +156,10 @@ enum class Pending : std::uint8_t {
 
 /// update() without its square roots, divisions and arctangent on the plastic and unloading branches:
 /// the regime, the labels and \f$h_0\f$ are set, and the rest is left to plastic_values() or
-/// unloading_values(). The chain kernel runs those for a block of contacts at a time, where they
-/// vectorise; update() for one. Every other branch (virgin elastic, the Hertz and linear models) is
-/// evaluated here. g++ compiles the conditional expressions of the labels into jumps; a variant with bit
-/// masks instead, branch-free, was 1.2x slower in the paper bench (the predictor follows them).
+/// unloading_values(). Every other branch (virgin elastic, the Hertz and linear models) is evaluated here.
+/// The chain kernel for double, detail::general_law_lanes() in src/shockchain/chain.hpp, evaluates the
+/// same operations for a block of contacts with selects in place of these branches (and is held bitwise
+/// to update(), tests/chain/test_chain_kernel.cpp).
 /// Comparisons through lt()/gt()/ge()/positive() (the raw __float128 for float128) and square roots through
 /// sqrt_rn() (the same correctly rounded value): identical results, fewer classifications.
 template <bool WithStiffness, class S>
@@ -210,8 +210,8 @@ template <bool Adhesion, bool WithStiffness, class S>
     if constexpr (WithStiffness) k = unloading::stiffness_repulsive(law.p.E_star, a0);
 }
 
-/// The branch of eq. (15) at overlap \p h of a contact with history \f$(h_0, a_0)\f$, without branches
-/// (a loop of it vectorises for double): \f$s = (h_0 - h)/\delta\f$, \f$x = a/a_0\f$ by eqs. (13)-(14), the force
+/// The branch of eq. (15) at overlap \p h of a contact with history \f$(h_0, a_0)\f$, without branches:
+/// \f$s = (h_0 - h)/\delta\f$, \f$x = a/a_0\f$ by eqs. (13)-(14), the force
 /// unloading::force_closed() (its adhesion term only with \p Adhesion: without, it is \f$-0\f$ and adding it
 /// changes no bit) and, with \p WithStiffness, the repulsive stiffness \f$2E^*a\f$. needs_fixup() tells
 /// whether unloading_fixup() must correct them.
