@@ -212,20 +212,6 @@ bool block_all_virgin(const ContactLaw<S>& pp, const S* __restrict u, const std:
     return virgin != 0;
 }
 
-/// The particle contacts \f$j \in [lo, hi)\f$ of the general law (not the Hertz fast path), in blocks of
-/// 256; see particle_contact_forces(). For the elastoplastic model, each block takes two passes:
-/// 1. one loop over its contacts with no branch, which g++ vectorises for double (AVX-512 here): every
-///    contact evaluates the operations of update() on the plastic branch and on the branch of eq. (15),
-///    sharing their square roots (the argument of the first is \f$2c^2R_0h\f$, eq. (9), or
-///    \f$(1-s)(1+s)\f$, eqs. (13)-(14); that of the second the contact radius \f$a_0\f$ or \f$a_0x\f$ of the
-///    adhesion term), and selects the result of its branch: the force, the stiffness, the regime label,
-///    \f$h_0\f$, \f$a_0\f$, opened at \f$s \ge 1\f$ (update_deferred(), plastic_values(), unloading_values(),
-///    unloading_fixup() for an opening contact). A contact that needs more is marked;
-/// 2. the marked ones, if any: the virgin elastic branch (eq. (3), detail::elastic_force()) and eq. (15)
-///    where its bracket takes the series (unloading::force()), one contact at a time.
-///
-/// The operations of update() on the same values, so the same bits (tests/chain/test_chain_kernel.cpp).
-/// The other models (Hertz with adhesion, the linear plastic model) call update() per contact.
 /// Pass 1 of general_law_block() on the contacts \f$j \in [b, e)\f$ (\f$e - b \le 256\f$): \p mark[j - b] is 1
 /// for a virgin elastic contact, 2 for eq. (15) in its series, 0 otherwise; returns the OR of the marks.
 /// Out of line: inlined into the block loop, g++ 12 no longer vectorises it (it threads the branches).
@@ -307,9 +293,11 @@ template <bool Monitor, bool Adhesion, class S>
 /// 2. the marked ones, if any: the virgin elastic branch (eq. (3), detail::elastic_force()) and eq. (15)
 ///    where its bracket takes the series (unloading::force()), one contact at a time.
 ///
+/// A block in which no contact has yielded or yields now (block_all_virgin()) takes elastic_lanes()
+/// instead, the virgin branch alone, and so does every block of the Hertz model with adhesion.
 /// The operations of update() on the same values, so the same bits (tests/chain/test_chain_kernel.cpp).
-/// The other models (Hertz with adhesion, the linear plastic model), and the scalar types other than
-/// double (whose histories are an array of structs, ContactHistories), call update() per contact.
+/// The linear plastic model, and the scalar types other than double (whose histories are an array of
+/// structs, ContactHistories), call update() per contact.
 template <bool Monitor, bool Adhesion, class S>
 void general_law_block(const ContactLaw<S>& pp, ChainState<S>& st, std::size_t lo, std::size_t hi)
 {
