@@ -85,6 +85,11 @@ foreach(script contact_bad_input contact_output bench)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties("cli: ${script}" PROPERTIES LABELS "cli")
 endforeach()
+# The chain kernel's loops are vectorised (machine code; skipped, exit 77, where it does not apply).
+add_test(NAME "cli: vectorised"
+         COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/vectorised.sh $<TARGET_FILE:shockchain>
+                 ${CMAKE_CXX_COMPILER_ID} "${CMAKE_BUILD_TYPE}")
+set_tests_properties("cli: vectorised" PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77)
 
 # Tests of the chain solver live in tests/chain/ (they may use shockchain_catch_test()).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/chain/CMakeLists.txt)
