@@ -229,8 +229,9 @@ template <bool Monitor, bool Adhesion, class S>
                    w_pl = static_cast<word>(Regime::plastic), w_un = static_cast<word>(Regime::unloading),
                    w_re = static_cast<word>(Regime::reloading), w_op = static_cast<word>(Regime::open);
     word any = 0;
-    // & and | of bools, not && and ||: the loop has no branch. (g++ 12 vectorises it in this form; with the
-    // comparisons named first it finds control flow again. clang warns about the form, hence the pragma.)
+    // & and | of bools, not && and ||: the loop has no branch. (g++ 12 vectorises it in this form; in a
+    // variant with all the comparisons named first it found control flow again. clang warns about the
+    // form, hence the pragma.)
 #ifdef __clang__
 #pragma clang diagnostic push
 #pragma clang diagnostic ignored "-Wbitwise-instead-of-logical"
