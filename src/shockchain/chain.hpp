@@ -49,9 +49,11 @@ template <class S> class ContactHistories {
 public:
     using word = std::uint64_t;
     static constexpr bool soa = std::is_same_v<S, double>;  ///< the structure of arrays (else items)
-    static constexpr word regime_mask = 0xff;     ///< bits 0-7: the Regime
-    static constexpr word yielded_bit = 1u << 8;  ///< bit 8: ContactHistory::yielded
-    static constexpr word opened_bit = 1u << 9;   ///< bit 9: ContactHistory::opened
+    static constexpr word regime_mask = 0xff;  ///< bits 0-7: the Regime
+    static constexpr int yielded_shift = 8;     ///< bit 8: ContactHistory::yielded
+    static constexpr int opened_shift = 9;      ///< bit 9: ContactHistory::opened
+    static constexpr word yielded_bit = word(1) << yielded_shift;
+    static constexpr word opened_bit = word(1) << opened_shift;
 
     std::size_t size() const { return soa ? flags.size() : items.size(); }
     void assign(std::size_t n, const ContactHistory<S>& c)
@@ -111,7 +113,7 @@ public:
 private:
     static word pack(const ContactHistory<S>& c)
     {
-        return static_cast<word>(c.regime) | (word(c.yielded) << 8) | (word(c.opened) << 9);
+        return static_cast<word>(c.regime) | (word(c.yielded) << yielded_shift) | (word(c.opened) << opened_shift);
     }
 };
 
@@ -265,7 +267,8 @@ template <bool Monitor, bool Adhesion, class S>
         word regime = plastic ? w_pl : label;
         regime = opens ? w_op : regime;
         regime = virgin ? (elastic ? w_el : w_sep) : regime;
-        fl[j] = regime | (w & (H::yielded_bit | H::opened_bit)) | (word(!virgin) << 8) | (word(opens) << 9);
+        fl[j] = regime | (w & (H::yielded_bit | H::opened_bit)) | (word(!virgin) << H::yielded_shift) |
+                (word(opens) << H::opened_shift);
         H0[j] = plastic ? h : h0;
         A0[j] = plastic ? q : a0;
         HP[j] = h;
