@@ -64,6 +64,9 @@ endfunction()
 shockchain_catch_test(test_within_eps SOURCES support/test_within_eps.cpp CATEGORIES unit)
 shockchain_catch_test(test_material SOURCES test_material.cpp CATEGORIES unit)
 shockchain_catch_test(test_scalar_math SOURCES test_scalar_math.cpp CATEGORIES unit)
+if(SHOCKCHAIN_FAST_F128)
+  shockchain_catch_test(test_f128_arith SOURCES test_f128_arith.cpp CATEGORIES unit)
+endif()
 shockchain_catch_test(test_elastic_hertz_eq03 SOURCES contact/test_elastic_hertz_eq03.cpp CATEGORIES unit property)
 shockchain_catch_test(test_plastic_storakers_eq05_10 SOURCES contact/test_plastic_storakers_eq05_10.cpp
   CATEGORIES unit property)
@@ -85,6 +88,12 @@ foreach(script contact_bad_input contact_output bench)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties("cli: ${script}" PROPERTIES LABELS "cli")
 endforeach()
+# The float128 arithmetic of the binary is ours (machine code: the --wrap of SHOCKCHAIN_FAST_F128 in effect).
+if(SHOCKCHAIN_FAST_F128)
+  add_test(NAME "cli: f128_wrapped"
+           COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/f128_wrapped.sh $<TARGET_FILE:shockchain>)
+  set_tests_properties("cli: f128_wrapped" PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77)
+endif()
 # The chain kernel's loops are vectorised (machine code; skipped, exit 77, where it does not apply).
 add_test(NAME "cli: vectorised"
          COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/vectorised.sh $<TARGET_FILE:shockchain>

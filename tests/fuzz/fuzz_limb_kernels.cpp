@@ -6,8 +6,13 @@
 /// for every finite positive argument and agrees with the library sqrt on the others (zero, negative,
 /// infinite, NaN); where the fixed-point atan2 (limbs::atan2_rn()) decides, it is correctly rounded;
 /// atan2_q1() is within the bound of its route, u(1 + 2^-25) for mp50 and 3 u (bounds::atan2_u) for
-/// float128, where the angle is in the normal range.
+/// float128, where the angle is in the normal range. And (op 4) the float128 addition, subtraction,
+/// multiplication and comparisons of src/shockchain/f128_arith.cpp give libgcc's results bit for bit
+/// on any two bit patterns (tests/support/f128_agreement.hpp).
 #include "shockchain/scalar_math.hpp"
+#ifdef SHOCKCHAIN_FAST_F128
+#include "support/f128_agreement.hpp"
+#endif
 
 #include <boost/multiprecision/cpp_int.hpp>
 
@@ -78,12 +83,20 @@ template <class S> void check_atan2(S y, S x)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     if (size < 1) return 0;
-    const std::uint8_t op = data[0] % 4;
+    const std::uint8_t op = data[0] % 5;
     const std::uint8_t* p = data + 1;
     const std::size_t n = size - 1;
     if (op == 0 && n >= 16) check_sqrt(f128_from(p));
     if (op == 1 && n >= 32) check_atan2(f128_from(p), f128_from(p + 16));
     if (op == 2 && n >= 23) check_sqrt(mp50_from(p));
     if (op == 3 && n >= 46) check_atan2(mp50_from(p), mp50_from(p + 23));
+#ifdef SHOCKCHAIN_FAST_F128
+    if (op == 4 && n >= 32) {
+        __float128 x, y;
+        std::memcpy(&x, p, sizeof x);
+        std::memcpy(&y, p + 16, sizeof y);
+        if (test::f128_disagreement(x, y) != nullptr) std::abort();
+    }
+#endif
     return 0;
 }

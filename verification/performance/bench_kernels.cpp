@@ -112,6 +112,34 @@ void block_kernel(benchmark::State& state)
     state.SetItemsProcessed(state.iterations() * static_cast<long long>(n - 1));
 }
 
+#ifdef SHOCKCHAIN_FAST_F128
+extern "C" {
+__float128 __real___addtf3(__float128, __float128);  // libgcc's, reachable under the linker's --wrap
+__float128 __real___multf3(__float128, __float128);
+}
+/// One float128 addition (arg 0) or multiplication (arg 1) in a chain of 1024 dependent ones: libgcc's
+/// routine (`__real___addtf3`, `__real___multf3`; arg 0) or src/shockchain/f128_arith.cpp's (the operators,
+/// which the linker sends there; arg 1). Items: operations; the time per item is the latency of one.
+void f128_op(benchmark::State& state)
+{
+    const bool mul = state.range(0) == 1, ours = state.range(1) == 1;
+    std::vector<__float128> a(1024);
+    for (std::size_t i = 0; i < a.size(); ++i) a[i] = (i % 2 == 0 ? 1 : -1) * (1 + static_cast<__float128>(i) / 4096);
+    if (mul)
+        for (std::size_t i = 0; i < a.size(); ++i) a[i] = a[i] < 0 ? 1 / -a[i] : a[i];  // products stay near 1
+    for (auto _ : state) {
+        __float128 acc = 1;
+        for (const __float128 x : a) {
+            if (mul) acc = ours ? acc * x : __real___multf3(acc, x);
+            else acc = ours ? acc + x : __real___addtf3(acc, x);
+        }
+        benchmark::DoNotOptimize(acc);
+    }
+    state.SetItemsProcessed(state.iterations() * 1024);
+}
+BENCHMARK(f128_op)->Name("f128")->ArgsProduct({{0, 1}, {0, 1}});
+#endif
+
 /// Throughput floor of the unit every contact evaluation waits on: vector division and square root over
 /// 1024 doubles in L1, the loop g++ makes of them with -march=native. Items: elements.
 void floor_div(benchmark::State& state)
