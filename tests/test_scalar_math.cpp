@@ -118,7 +118,12 @@ TEMPLATE_LIST_TEST_CASE("comparison helpers agree with the operators, NaN includ
 {
     using S = TestType;
     const S nan = std::numeric_limits<S>::quiet_NaN();
-    const S vals[] = {-S(1), S(0), eps<S>(), S(1), std::numeric_limits<S>::infinity(), nan};
+    using L = std::numeric_limits<S>;
+    // Both zeros, both infinities, negatives of several magnitudes (their bits order the other way),
+    // the smallest subnormal (or, without subnormals, the smallest normal) and the largest value.
+    const S tiny = L::has_denorm == std::denorm_present ? L::denorm_min() : L::min();
+    const S vals[] = {-S(1), S(0), -S(0), eps<S>(), -eps<S>(), S(1), -S(2), S(2), tiny, -tiny, L::max(), -L::max(),
+                      L::infinity(), -L::infinity(), nan, -nan};
     for (const S& a : vals) {
         CHECK(positive(a) == (a > S(0)));
         for (const S& b : vals) {
