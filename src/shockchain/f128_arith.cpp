@@ -14,12 +14,7 @@
 
 #include "shockchain/f128_arith.hpp"
 
-#include <bit>
 #include <cstdint>
-#include <cstring>
-#ifdef __SSE2__
-#include <emmintrin.h>
-#endif
 
 extern "C" {
 __float128 __real___addtf3(__float128, __float128);
@@ -39,34 +34,13 @@ constexpr u128 frac_mask = hidden - 1;       // the 112 stored fraction bits
 constexpr int max_biased = 0x7ffe;           // largest biased exponent of a finite value
 constexpr int bias = 16383;
 
-// Between the SSE register a __float128 travels in and two general registers. Through memory (memcpy)
-// the two 64-bit stores of a result and its one 128-bit load miss the store forwarding, which cost
-// more than the multiplication itself here; so registers to registers where SSE2 is there.
 u128 bits(__float128 x)
 {
-#ifdef __SSE2__
-    const __m128i v = std::bit_cast<__m128i>(x);
-    const u64 lo = static_cast<u64>(_mm_cvtsi128_si64(v)), hi = static_cast<u64>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(v, v)));
-    return (static_cast<u128>(hi) << 64) | lo;
-#else
-    u128 b;
-    std::memcpy(&b, &x, sizeof b);
-    return b;
-#endif
+    const auto h = halves(x);
+    return (static_cast<u128>(h[1]) << 64) | h[0];
 }
 
-__float128 value(u128 b)
-{
-#ifdef __SSE2__
-    const __m128i lo = _mm_cvtsi64_si128(static_cast<long long>(static_cast<u64>(b)));
-    const __m128i hi = _mm_cvtsi64_si128(static_cast<long long>(static_cast<u64>(b >> 64)));
-    return std::bit_cast<__float128>(_mm_unpacklo_epi64(lo, hi));
-#else
-    __float128 x;
-    std::memcpy(&x, &b, sizeof x);
-    return x;
-#endif
-}
+__float128 value(u128 b) { return from_halves(static_cast<u64>(b), static_cast<u64>(b >> 64)); }
 
 int biased_exponent(u128 b) { return static_cast<int>((b >> 112) & 0x7fff); }
 bool is_zero(u128 b) { return (b << 1) == 0; }

@@ -3,9 +3,49 @@
 /// IEEE binary128 arithmetic on `__float128` with libgcc's results bit for bit, faster on the common
 /// case (src/shockchain/f128_arith.cpp). With SHOCKCHAIN_FAST_F128 (the default) the linker sends the
 /// compilers' calls of `__addtf3`, `__subtf3`, `__multf3` and the comparisons here, so every float128
-/// operation of our code goes through these functions; they are declared here for the tests.
+/// operation of our code goes through these functions; they are declared here for the tests. The
+/// inline halves() and from_halves() move a `__float128` to and from two 64-bit integers (used by the
+/// limb kernels too).
+
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 namespace shockchain::f128_arith {
+
+/// The two 64-bit halves of the bits of \p x, low first. Register to register where SSE2 is there:
+/// through memory, the halves stored one by one and loaded as one 128-bit value (from_halves()) miss the
+/// store forwarding, which cost more than a soft-float multiplication here (docs/PERFORMANCE.md).
+inline std::array<std::uint64_t, 2> halves(__float128 x)
+{
+#ifdef __SSE2__
+    const __m128i v = std::bit_cast<__m128i>(x);
+    return {static_cast<std::uint64_t>(_mm_cvtsi128_si64(v)),
+            static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(v, v)))};
+#else
+    std::array<std::uint64_t, 2> b;
+    std::memcpy(b.data(), &x, sizeof x);
+    return b;
+#endif
+}
+
+/// The `__float128` whose bits are \p lo (low half) and \p hi, as halves().
+inline __float128 from_halves(std::uint64_t lo, std::uint64_t hi)
+{
+#ifdef __SSE2__
+    const __m128i l = _mm_cvtsi64_si128(static_cast<long long>(lo)), h = _mm_cvtsi64_si128(static_cast<long long>(hi));
+    return std::bit_cast<__float128>(_mm_unpacklo_epi64(l, h));
+#else
+    const std::array<std::uint64_t, 2> b{lo, hi};
+    __float128 x;
+    std::memcpy(&x, b.data(), sizeof x);
+    return x;
+#endif
+}
 
 /// \f$\mathrm{RN}(x + y)\f$ as IEEE 754 (libgcc's `__addtf3` outside the fast path).
 __float128 add(__float128 x, __float128 y);

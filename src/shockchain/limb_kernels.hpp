@@ -10,6 +10,7 @@
 /// rounded: see sqrt_rn().) The atan2 is a fixed-point evaluation with a derived error bound, rounded
 /// once with Ziv's test, so correctly rounded where it decides.
 
+#include "shockchain/f128_arith.hpp"
 #include "shockchain/scalar.hpp"
 
 #include <array>
@@ -309,15 +310,11 @@ inline std::array<u64, 2> sqrt_f128_bits(const std::array<u64, 2>& bits)
 /// false otherwise (zero, negative, infinite, NaN: the caller takes `sqrt`).
 [[gnu::noinline]] inline bool sqrt_f128(const float128& x, float128& r)
 {
-    std::array<u64, 2> b{};
-    const auto v = x.backend().value();
-    std::memcpy(b.data(), &v, sizeof v);
+    const std::array<u64, 2> b = f128_arith::halves(x.backend().value());
     const u64 biased = (b[1] >> 48) & 0x7fff;
     if ((b[1] >> 63) != 0 || biased == 0x7fff || (biased == 0 && b[0] == 0 && b[1] == 0)) return false;
     const std::array<u64, 2> rb = sqrt_f128_bits(b);
-    auto rv = v;
-    std::memcpy(&rv, rb.data(), sizeof rv);
-    r = float128(rv);
+    r = float128(f128_arith::from_halves(rb[0], rb[1]));
     return true;
 }
 
@@ -375,9 +372,7 @@ template <> struct AtanFormat<float128> {
     /// False for zero, subnormal, negative, infinite or NaN.
     static bool unpack(const float128& x, Unpacked<SL>& u)
     {
-        std::array<u64, 2> b{};
-        const auto v = x.backend().value();
-        std::memcpy(b.data(), &v, sizeof v);
+        const std::array<u64, 2> b = f128_arith::halves(x.backend().value());
         const u64 biased = (b[1] >> 48) & 0x7fff;
         if ((b[1] >> 63) != 0 || biased == 0 || biased == 0x7fff) return false;
         u = {{b[0], (b[1] & ((u64{1} << 48) - 1)) | (u64{1} << 48)}, static_cast<int>(biased) - 16383};
@@ -385,10 +380,7 @@ template <> struct AtanFormat<float128> {
     }
     static float128 pack(const Big<SL>& m, int e)
     {
-        const std::array<u64, 2> b{m[0], (static_cast<u64>(e + 16383) << 48) | (m[1] & ((u64{1} << 48) - 1))};
-        __float128 v;
-        std::memcpy(&v, b.data(), sizeof v);
-        return float128(v);
+        return float128(f128_arith::from_halves(m[0], (static_cast<u64>(e + 16383) << 48) | (m[1] & ((u64{1} << 48) - 1))));
     }
 };
 
