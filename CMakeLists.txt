@@ -21,8 +21,25 @@ option(SHOCKCHAIN_NATIVE "Compile for this machine's CPU (-march=native; not wit
 # -fno-math-errno: no code reads errno after a math call; without it sqrt keeps a scalar errno branch
 # and the Hertz loop cannot vectorise. sqrt is correctly rounded either way (IEEE 754), so no bit changes.
 add_compile_options(-ffp-contract=off -fno-math-errno)
+set(_shockchain_isa_flags "")
 if(SHOCKCHAIN_NATIVE AND NOT SHOCKCHAIN_SANITIZE AND NOT SHOCKCHAIN_FUZZ)
   add_compile_options(-march=native)
+  set(_shockchain_isa_flags -march=native)
+endif()
+# -fno-trapping-math where the target has AVX: floating-point operations are taken not to trap (we
+# never enable FP traps nor read the exception flags), so g++ may evaluate both branches of a select
+# in a vector loop without masks. The values of IEEE operations do not depend on it, so no bit changes
+# (docs/PERFORMANCE.md: checked by checksum, native against portable). With it the chain kernel's
+# loops vectorise for AVX2 as they do for AVX-512 (p100 2.1x faster built for haswell); for SSE2 alone
+# (2 lanes) g++ then makes scalar code that is about 10 % slower, so a portable build goes without.
+include(CheckCXXSourceCompiles)
+string(MD5 _shockchain_isa_key "${CMAKE_CXX_COMPILER};${CMAKE_CXX_FLAGS};${_shockchain_isa_flags}")
+set(CMAKE_REQUIRED_FLAGS "${_shockchain_isa_flags}")
+check_cxx_source_compiles("#ifndef __AVX__\n#error no AVX\n#endif\nint main() { return 0; }"
+                          SHOCKCHAIN_TARGET_AVX_${_shockchain_isa_key})
+unset(CMAKE_REQUIRED_FLAGS)
+if(SHOCKCHAIN_TARGET_AVX_${_shockchain_isa_key})
+  add_compile_options(-fno-trapping-math)
 endif()
 
 find_package(Boost 1.74 REQUIRED)

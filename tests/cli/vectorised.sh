@@ -4,10 +4,12 @@
 # only. g++ 12 vectorises them only in the form they are written in (docs/PERFORMANCE.md: inlined, or
 # with the comparisons named first, it threads branches back into the loop, and the paper bench gets
 # 1.5x slower with the same bits), and no bit-level test can see that, hence this check on the machine
-# code. g++ 12 vectorises them for AVX-512 targets only (masked operations), so the check applies to a
-# build that uses AVX-512 registers (zmm) at all: the default -march=native build on an AVX-512 machine.
+# code. g++ 12 vectorises them for AVX-512 targets (masked operations), and for AVX and AVX2 targets
+# with -fno-trapping-math, which CMakeLists.txt sets where the target has AVX; so the check applies to
+# a build that uses AVX registers (ymm or zmm) at all: the default -march=native build on an AVX or
+# AVX-512 machine, or one with -march=haswell and the like. A portable (SSE2) build keeps them scalar.
 # Usage: vectorised.sh <path to shockchain> <CMAKE_CXX_COMPILER_ID> <CMAKE_BUILD_TYPE>
-# Exits 77 (skipped) for another compiler than g++, an unoptimised or non-AVX-512 build, or without
+# Exits 77 (skipped) for another compiler than g++, an unoptimised or a non-AVX build, or without
 # objdump.
 set -uo pipefail
 bin=$1 compiler=$2 build_type=$3
@@ -21,7 +23,7 @@ checks=0
 asm=$(mktemp)
 trap 'rm -f "$asm"' EXIT
 objdump -d --no-show-raw-insn -C "$bin" > "$asm"
-grep -q '%zmm' "$asm" || { echo "skipped: not an AVX-512 build (no zmm register in $bin)"; exit 77; }
+grep -qE '%[yz]mm' "$asm" || { echo "skipped: not an AVX build (no ymm or zmm register in $bin)"; exit 77; }
 # Each instantiation the chain uses: <Monitor, Adhesion, double>.
 for fn in general_law_lanes elastic_lanes; do
   for targs in "false, true" "false, false" "true, true" "true, false"; do
