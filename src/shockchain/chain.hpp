@@ -288,9 +288,10 @@ template <bool Monitor, bool Adhesion, class S>
 /// The particle contacts \f$j \in [lo, hi)\f$ of the general law (not the Hertz fast path), in blocks of
 /// 256; see particle_contact_forces(). For the elastoplastic model, each block takes two passes:
 /// 1. general_law_lanes(): one loop over its contacts with no branch, which g++ vectorises for double
-///    (AVX-512 here; AVX2 with -fno-trapping-math, set by CMakeLists.txt for AVX targets). Every contact evaluates the operations of update() on the plastic branch and on the
-///    branch of eq. (15), sharing their square roots (the argument of the first is \f$2c^2R_0h\f$, eq. (9),
-///    or \f$(1-s)(1+s)\f$, eqs. (13)-(14); that of the second the contact radius \f$a_0\f$ or \f$a_0x\f$ of
+///    (AVX-512 here; AVX2 with -fno-trapping-math, set by CMakeLists.txt for AVX targets). Every contact
+///    evaluates the operations of update() on the plastic branch and on the branch of eq. (15), sharing
+///    their square roots (the argument of the first is \f$2c^2R_0h\f$, eq. (9), or \f$(1-s)(1+s)\f$,
+///    eqs. (13)-(14); that of the second the contact radius \f$a_0\f$ or \f$a_0x\f$ of
 ///    the adhesion term), and selects the result of its branch: the force, the stiffness, the regime
 ///    label, \f$h_0\f$, \f$a_0\f$, and opened at \f$s \ge 1\f$ (update_deferred(), plastic_values(),
 ///    unloading_values(), unloading_fixup() for an opening contact). A contact that needs more is marked;
