@@ -55,8 +55,9 @@ int leading_bit(u128 x)
 
 /// \f$\mathrm{RN}(a + b)\f$ of two finite values given as bits, or false where the result or an operand
 /// is outside the fast path (subnormal, or an overflow). Magnitudes aligned with three extra bits
-/// (guard, round, sticky: enough for a correctly rounded sum or difference, Goldberg 1991, sect. 1.4
-/// and Theorem 2's discussion).
+/// (guard, round, sticky), which suffice for a correctly rounded sum or difference: a sum shifts right by
+/// at most one place, and a difference shifts left by more than one only when the exponents differ by at
+/// most one, when the alignment lost no bit.
 [[gnu::always_inline]] inline bool add_bits(u128 a, u128 b, u128& r)
 {
     const int ea = biased_exponent(a), eb = biased_exponent(b);
