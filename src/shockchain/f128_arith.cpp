@@ -16,12 +16,6 @@
 
 #include <cstdint>
 
-extern "C" {
-__float128 __real___addtf3(__float128, __float128);
-__float128 __real___subtf3(__float128, __float128);
-__float128 __real___multf3(__float128, __float128);
-}
-
 namespace shockchain::f128_arith {
 namespace {
 

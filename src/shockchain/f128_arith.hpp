@@ -15,6 +15,28 @@
 #include <emmintrin.h>
 #endif
 
+/// libgcc's routines, reachable under the linker's `--wrap` as `__real___*` (only with
+/// SHOCKCHAIN_FAST_F128; f128_arith.cpp hands them what its fast path does not take), and our wrapped
+/// comparisons (`__wrap___*`, for the tests). The comparisons return libgcc's CMPtype, a machine word on
+/// x86-64 (the callers test all of `%rax`), hence long.
+extern "C" {
+__float128 __real___addtf3(__float128, __float128);
+__float128 __real___subtf3(__float128, __float128);
+__float128 __real___multf3(__float128, __float128);
+long __real___eqtf2(__float128, __float128);
+long __real___netf2(__float128, __float128);
+long __real___lttf2(__float128, __float128);
+long __real___letf2(__float128, __float128);
+long __real___gttf2(__float128, __float128);
+long __real___getf2(__float128, __float128);
+long __wrap___eqtf2(__float128, __float128);
+long __wrap___netf2(__float128, __float128);
+long __wrap___lttf2(__float128, __float128);
+long __wrap___letf2(__float128, __float128);
+long __wrap___gttf2(__float128, __float128);
+long __wrap___getf2(__float128, __float128);
+}
+
 namespace shockchain::f128_arith {
 
 /// The two 64-bit halves of the bits of \p x, low first. Register to register where SSE2 is there:

@@ -8,24 +8,6 @@
 
 #include <cstring>
 
-extern "C" {
-__float128 __real___addtf3(__float128, __float128);
-__float128 __real___subtf3(__float128, __float128);
-__float128 __real___multf3(__float128, __float128);
-long __real___eqtf2(__float128, __float128);  // libgcc's CMPtype: a machine word on x86-64
-long __real___netf2(__float128, __float128);
-long __real___lttf2(__float128, __float128);
-long __real___letf2(__float128, __float128);
-long __real___gttf2(__float128, __float128);
-long __real___getf2(__float128, __float128);
-long __wrap___eqtf2(__float128, __float128);
-long __wrap___netf2(__float128, __float128);
-long __wrap___lttf2(__float128, __float128);
-long __wrap___letf2(__float128, __float128);
-long __wrap___gttf2(__float128, __float128);
-long __wrap___getf2(__float128, __float128);
-}
-
 namespace shockchain::test {
 
 /// True if \p a and \p b have the same 128 bits (NaN payloads and the sign of zero included).

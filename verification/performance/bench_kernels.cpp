@@ -2,6 +2,7 @@
 /// and whole-run throughput of the chain kernels for N = 100 ... 10^6. These call the same functions
 /// as `shockchain run` (update(), verlet_step()); build with -DSHOCKCHAIN_BENCHMARKS=ON and run
 /// `build/verification/performance/bench_kernels`.
+#include "shockchain/f128_arith.hpp"
 #include "shockchain/simulate.hpp"
 
 #include <benchmark/benchmark.h>
@@ -113,10 +114,6 @@ void block_kernel(benchmark::State& state)
 }
 
 #ifdef SHOCKCHAIN_FAST_F128
-extern "C" {
-__float128 __real___addtf3(__float128, __float128);  // libgcc's, reachable under the linker's --wrap
-__float128 __real___multf3(__float128, __float128);
-}
 /// One float128 addition (arg 0) or multiplication (arg 1) in a chain of 1024 dependent ones: libgcc's
 /// routine (`__real___addtf3`, `__real___multf3`; arg 0) or src/shockchain/f128_arith.cpp's (the operators,
 /// which the linker sends there; arg 1). Items: operations; the time per item is the latency of one.
