@@ -92,7 +92,8 @@ target_include_directories(shockchain_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(shockchain_core INTERFACE Boost::headers Eigen3::Eigen quadmath)
 
 # float128 arithmetic: the linker sends the compilers' calls of libgcc's soft-float routines to ours
-# (src/shockchain/f128_arith.cpp: the same results bit for bit, several times faster on normal operands).
+# (src/shockchain/f128_arith.cpp: the same results bit for bit, faster on normal operands: multiplication
+# about 2x, addition 1.1x, the float128 paper bench 1.18x; docs/PERFORMANCE.md).
 # Every target that uses the solver cores gets it, so all float128 runs and tests share the same code.
 if(SHOCKCHAIN_FAST_F128)
   add_library(shockchain_f128 STATIC src/shockchain/f128_arith.cpp)
