@@ -270,6 +270,84 @@ TEMPLATE_TEST_CASE("limb atan2: the fixed-point angle is within 3.2 units of its
     CHECK(declined <= 1);  // declines need the bits below the significand within 8 units of the midpoint
 }
 
+TEST_CASE("limb atan2, float128 short format: within 3.2 units of 2^-128, correctly rounded, the bits of the three-limb format", "[unit]")
+{
+    // Over the whole domain of AtanFormatF128Short: exponent differences 0..7 (k from the table) and
+    // 9..120 (k = 0, the start of unloading: s << x), in both orders; the unit circle and y = x.
+    // Oracles: a 100-digit atan2 for the stated error and for correct rounding, and the three-limb
+    // format (an independent evaluation) for the same bits where both decide.
+    using S = float128;
+    using F = lb::AtanFormatF128Short;
+    constexpr std::size_t L = F::L;
+    std::mt19937_64 g(128);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    const auto full = [&] { return S(U(g)) + ldexp(S(U(g)), -60) + ldexp(S(U(g)), -120); };
+    const Ref unit = ldexp(Ref(1), -static_cast<int>(64 * L));
+    Ref worst = 0;
+    std::size_t decided = 0, not_rn = 0, declined = 0, differs = 0, taken = 0, large = 0, large_declined = 0;
+    for (int i = 0; i < 6000; ++i) {
+        S y = full(), x = full();
+        const int d = i % 121;
+        switch (i % 4) {
+        case 1: x = S(U(g)); y = sqrt_rn((S(1) - x) * (S(1) + x)); break;
+        case 2: y = ldexp(y, -d); break;
+        case 3: x = ldexp(x, -d); break;
+        default: if (i % 8 == 0) y = x; break;
+        }
+        int ey = 0, ex = 0;
+        frexp(y, &ey);
+        frexp(x, &ex);
+        const int dist = std::abs(ey - ex);
+        lb::Big<L + 1> th{};
+        const bool in_domain = dist <= F::max_d || (dist >= 9 && dist <= F::far_d);
+        REQUIRE(lb::atan2_fixed<S, F>(y, x, th) == in_domain);
+        if (!in_domain) continue;
+        ++taken;
+        const Ref ref = atan2(to_ref(y), to_ref(x));
+        using std::abs;
+        const Ref err = abs(to_ref(to_int(th)) * unit - ref) / unit;
+        if (err > worst) worst = err;
+        const bool is_large = ref >= Ref(1) / 16;
+        large += is_large;
+        S r;
+        if (!lb::round_fixed<S, F>(th, r)) {
+            ++declined;
+            large_declined += is_large;
+            continue;
+        }
+        ++decided;
+        int e = 0;
+        frexp(r, &e);
+        if (abs(to_ref(r) - ref) > ldexp(Ref(1), e - std::numeric_limits<S>::digits - 1)) ++not_rn;
+        lb::Big<lb::AtanFormat<S>::L + 1> th3{};
+        S r3;
+        if (lb::atan2_fixed(y, x, th3) && lb::round_fixed(th3, r3) && !(r3 == r)) ++differs;
+    }
+    INFO("worst fixed-point error " << static_cast<double>(worst) << " units; " << declined << " declined of " << taken);
+    CHECK(worst <= Ref("3.2"));
+    CHECK(not_rn == 0);
+    CHECK(differs == 0);
+    CHECK(taken >= 5000);  // most of the exponent differences 0..120 are in the domain
+    // A decline needs fewer than 12 bits below the significand (an angle below 2^-4: y << x, the
+    // unswapped far cases) or those bits within 8 units of the midpoint: 17 of at least 2^12 patterns
+    // for an angle of 2^-4 or more, so their declines stay below that rate (at their usual 15 or 16
+    // bits, an eighth of it or less).
+    INFO(large_declined << " of " << large << " angles >= 1/16 declined");
+    CHECK(large >= 4000);
+    CHECK(large_declined * 4096 <= 17 * large);
+    CHECK(decided + declined == taken);
+    // The edges: d = 8 and d > 120 go to the three-limb format; so do zero and subnormals.
+    const S one(1);
+    lb::Big<L + 1> th{};
+    CHECK(lb::atan2_fixed<S, F>(one, ldexp(one, 7), th));
+    CHECK(!lb::atan2_fixed<S, F>(one, ldexp(one, 8), th));
+    CHECK(lb::atan2_fixed<S, F>(ldexp(one, 9), one, th));
+    CHECK(lb::atan2_fixed<S, F>(ldexp(one, 120), one, th));
+    CHECK(!lb::atan2_fixed<S, F>(ldexp(one, 121), one, th));
+    CHECK(!lb::atan2_fixed<S, F>(S(0), one, th));
+    CHECK(!lb::atan2_fixed<S, F>(std::numeric_limits<S>::denorm_min(), one, th));
+}
+
 TEST_CASE("mp50 atan2: outside the fast path atan2_q1 takes the wide route", "[unit]")
 {
     lb::Big<5> th{};

@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <type_traits>
 
 namespace shockchain::detail::limbs {
 
@@ -347,6 +348,7 @@ template <class S> struct AtanFormat;
 template <> struct AtanFormat<mp50> {
     static constexpr std::size_t SL = 3, L = 4;
     static constexpr int P = 168;
+    static constexpr int max_d = 40, far_d = 0, min_guard = 64 * static_cast<int>(L) - 41 - P;  // see atan2_fixed()
     static constexpr std::size_t top = 15, two_limb_low = 8, three_limb_low = 4;  // q_15..q_8, q_7..q_4, q_3..q_1
     /// False for zero, negative, infinite or NaN.
     static bool unpack(const mp50& x, Unpacked<SL>& u)
@@ -368,6 +370,7 @@ template <> struct AtanFormat<mp50> {
 template <> struct AtanFormat<float128> {
     static constexpr std::size_t SL = 2, L = 3;
     static constexpr int P = 113;
+    static constexpr int max_d = 40, far_d = 0, min_guard = 64 * static_cast<int>(L) - 41 - P;  // see atan2_fixed()
     static constexpr std::size_t top = 11, two_limb_low = 4, three_limb_low = 1;  // q_11..q_4, q_3..q_1
     /// False for zero, subnormal, negative, infinite or NaN.
     static bool unpack(const float128& x, Unpacked<SL>& u)
@@ -384,16 +387,39 @@ template <> struct AtanFormat<float128> {
     }
 };
 
+/// The short float128 format of atan2_fixed(): two fraction limbs, \f$U = 2^{-128}\f$. The angle is an
+/// absolute quantity in \f$U\f$, so two limbs leave \f$128 - 112 - \lceil -\log_2\theta \rceil\f$ bits below its
+/// significand: 15 or more for \f$\theta \ge 1/2\f$, as on the unloading branch, where \f$\theta\f$ lies
+/// between \f$\arcsin(1/4)\f$ and \f$\pi/2\f$ (unloading::theta()). round_fixed() asks for at least 12
+/// (min_guard), so that Ziv's test decides all but about \f$17/2^{12}\f$ of them.
+/// - Exponents \f$d \le 7\f$ apart (max_d): \f$\nu\f$ and \f$\delta\f$ as in the other formats, exact in two
+///   limbs (below \f$2^{113 + 7 + 7} = 2^{127}\f$).
+/// - \f$9 \le d \le 120\f$ (far_d): \f$Y/X < 2^{1-d} \le 2^{-8}\f$, so \f$k = 0\f$ and \f$r = M_y / (M_x 2^d)\f$
+///   is formed from \f$2^{128-d} M_y\f$ (four limbs) over \f$M_x\f$: exact, whatever \f$d\f$. This is the case
+///   at the start of unloading, where \f$s \ll x\f$ and \f$\theta = \pi/2 - \operatorname{atan2}(s, x)\f$.
+/// - \f$d = 8\f$ and \f$d > 120\f$ decline (the three-limb format takes them).
+///
+/// The series to \f$q_7\f$ (truncation \f$2^{-8 \cdot 17}/17 < 2^{-8}U\f$), with \f$q_7..q_4\f$ in one limb (unit
+/// \f$2^{-64}\f$, weighed by \f$|r|^9 \le 2^{-72}\f$ in the angle: below \f$2^{-6}U\f$, as for the other formats)
+/// and \f$q_3..q_1\f$ in two. It takes about a third of the limb products of the three-limb format;
+/// atan2_rn() tries it first and falls back to AtanFormat<float128>.
+struct AtanFormatF128Short : AtanFormat<float128> {
+    static constexpr std::size_t L = 2;
+    static constexpr int max_d = 7, far_d = 120, min_guard = 12;
+    static constexpr std::size_t top = 7, one_limb_low = 4;  // q_7..q_4, q_3..q_1
+};
+
 /// The fixed-point tables of atan2_fixed(), in units of \f$U = 2^{-64L}\f$: \f$\arctan(k/128)\f$,
 /// \f$k = 0 \ldots 128\f$, and \f$\pi/2\f$ (\f$L + 1\f$ limbs) rounded to nearest from Boost at 320 bits, and
-/// \f$\lfloor 2^{64j}/(2n+1) \rfloor\f$ in \f$j = L\f$, 3 and 2 limbs (exact integer division; the shorter ones
+/// \f$\lfloor 2^{64j}/(2n+1) \rfloor\f$ in \f$j = L\f$, 3 (for \f$L \ge 3\f$), 2 and 1 limbs (exact integer division; the shorter ones
 /// are the leading limbs of the longer).
 template <std::size_t L> struct AtanTables {
     std::array<Big<L + 1>, 129> atan_k{};
     Big<L + 1> half_pi{};
     std::array<Big<L>, 16> inv_odd{};  // entry 0 unused (the leading term is r itself)
-    std::array<Big<3>, 16> inv_odd3{};
+    std::array<Big<3>, 16> inv_odd3{};  // for L >= 3
     std::array<Big<2>, 16> inv_odd2{};
+    std::array<Big<1>, 16> inv_odd1{};
     AtanTables()
     {
         using R = mp::number<mp::cpp_bin_float<320, mp::digit_base_2>, mp::et_off>;
@@ -417,8 +443,10 @@ template <std::size_t L> struct AtanTables {
                 inv_odd[n][i] = static_cast<u64>(cur / d);
                 rem = cur % d;
             }
-            for (std::size_t i = 0; i < 3; ++i) inv_odd3[n][i] = inv_odd[n][L - 3 + i];
+            if constexpr (L >= 3)
+                for (std::size_t i = 0; i < 3; ++i) inv_odd3[n][i] = inv_odd[n][L - 3 + i];
             for (std::size_t i = 0; i < 2; ++i) inv_odd2[n][i] = inv_odd[n][L - 2 + i];
+            inv_odd1[n][0] = inv_odd[n][L - 1];
         }
     }
 };
@@ -440,18 +468,19 @@ template <std::size_t J, std::size_t N> Big<J> leading(const Big<N>& a)
 }
 
 /// \f$\operatorname{atan2}(y, x)\f$ in the first quadrant in fixed point, for mp50 and float128: \p th in units
-/// of \f$U = 2^{-64L}\f$ (\f$L\f$ = 4 and 3 limbs) within 3.2 U, or false for arguments outside this path
-/// (the caller then takes another route).
+/// of \f$U = 2^{-64L}\f$ (\f$L\f$ = 4 and 3 limbs of the formats AtanFormat, 2 of AtanFormatF128Short) within
+/// 3.2 U, or false for arguments outside this path (the caller then takes another route).
 ///
-/// Taken for finite \f$x, y > 0\f$ (normal, for float128) whose binary exponents differ by at most 40 (so
-/// \f$\theta \ge 2^{-41}\f$). With \f$X \ge Y\f$ (else \f$\theta = \pi/2 - \operatorname{atan2}(x, y)\f$), the nearest
+/// Taken for finite \f$x, y > 0\f$ (normal, for float128) whose binary exponents differ by at most
+/// F::max_d: 40 (so \f$\theta \ge 2^{-41}\f$); the short format also takes \f$9 \le d \le\f$ F::far_d with
+/// \f$k = 0\f$ (AtanFormatF128Short). With \f$X \ge Y\f$ (else \f$\theta = \pi/2 - \operatorname{atan2}(x, y)\f$), the nearest
 /// \f$t_k = k/128\f$ to \f$Y/X\f$ and \f$X = M_x 2^{d} 2^{e_y - P + 1}\f$, \f$Y = M_y 2^{e_y - P + 1}\f$, the integers
 /// \f$\nu = 128 M_y - k M_x 2^{d}\f$ and \f$\delta = 128 M_x 2^{d} + k M_y\f$ are exact (\f$L\f$ limbs) and
 /// \f$r = \nu/\delta\f$, \f$|r| \le 2^{-8}(1 + 2^{-60})\f$, as in atan2_q1(). Then:
 /// - \f$Q \approx |r|/U\f$: long double quotients of the exact remainder \f$2^{64L}|\nu| - \delta Q\f$,
 ///   about 62 bits each, until the correction is below one unit: \f$|Q - |r|/U| < 1.01\f$.
 /// - \f$\arctan |r| = |r|\,(1 - r^2 q_1)\f$, \f$q_n = \frac{1}{2n+1} - r^2 q_{n+1}\f$ from \f$q_{N} = \frac{1}{2N+1}\f$
-///   (\f$N\f$ = 15 and 11): all terms positive, truncation \f$|r|^{2N+3}/(2N+3) < 2^{-8} U\f$. Each product is
+///   (\f$N\f$ = 15, 11 and 7): all terms positive, truncation \f$|r|^{2N+3}/(2N+3) < 2^{-8} U\f$. Each product is
 ///   floored (1 U), each table entry floored or rounded (1 U, 0.5 U); an error in \f$q_{n+1}\f$ is damped by
 ///   \f$r^2 < 2^{-16}\f$, in \f$r^2\f$ weighed by \f$q_{n+1} \le 1/3\f$: \f$q_n\f$ within 2.5 U, \f$r^2 q_1\f$ within
 ///   1.4 U, \f$|r|\,r^2q_1\f$ within 1.01 U, \f$\arctan |r|\f$ within 2.02 U; with \f$\arctan t_k\f$ and \f$\pi/2\f$
@@ -460,11 +489,12 @@ template <std::size_t J, std::size_t N> Big<J> leading(const Big<N>& a)
 /// - The terms of high order need fewer limbs: \f$q_n\f$ enters the angle multiplied by
 ///   \f$|r|^{2n+1} \le 2^{-8(2n+1)}\f$, so \f$q_n\f$ for \f$n \ge\f$ 8 (mp50; 4 for float128) is kept in two limbs
 ///   (unit \f$2^{-128}\f$, its error then below \f$2^{-6}\f$ U in the angle), for \f$n \ge 4\f$ (mp50) in three.
-/// - round_fixed() then rounds it: the bits below the leading \f$P\f$, at least \f$64L - 41 - P\f$ of them
-///   (47 for mp50, 38 for float128), decide unless they lie within 8 U of the midpoint.
-template <class S> bool atan2_fixed(const S& y, const S& x, Big<AtanFormat<S>::L + 1>& th)
+///   In the short format \f$q_n\f$, \f$n \ge 4\f$, is kept in one limb (AtanFormatF128Short).
+/// - round_fixed() then rounds it: the bits below the leading \f$P\f$, at least F::min_guard of them
+///   (\f$64L - 41 - P\f$: 47 for mp50, 38 for float128; 12 in the short format), decide unless they lie
+///   within 8 U of the midpoint.
+template <class S, class F = AtanFormat<S>> bool atan2_fixed(const S& y, const S& x, Big<F::L + 1>& th)
 {
-    using F = AtanFormat<S>;
     constexpr std::size_t L = F::L;
     static const AtanTables<L> tables;
     Unpacked<F::SL> ux{}, uy{};
@@ -472,14 +502,25 @@ template <class S> bool atan2_fixed(const S& y, const S& x, Big<AtanFormat<S>::L
     const bool swapped = uy.e > ux.e || (uy.e == ux.e && cmp(uy.m, ux.m) > 0);
     if (swapped) std::swap(ux, uy);
     const int d = ux.e - uy.e;
-    if (d > 40) return false;
-    const Big<L> Xs = shl<L>(ux.m, d), Ys = resize<L>(uy.m);
-    const long double t = to_ld(Ys) / to_ld(Xs);  // Y / X in [0, 1]
-    const auto k = static_cast<u64>(t * 128 + 0.5L);
-    const Big<L> kX = resize<L>(mul(Xs, Big<1>{k})), kY = resize<L>(mul(Ys, Big<1>{k}));  // below 2^(P + 48)
-    const Big<L> nu = sub(shl<L>(Ys, 7), kX), den = add(shl<L>(Xs, 7), kY);
-    const bool r_neg = negative(nu);
-    const Big<2 * L> A = shl<2 * L>(r_neg ? neg(nu) : nu, static_cast<int>(64 * L));
+    u64 k = 0;
+    bool r_neg = false;
+    Big<L> den{};
+    Big<2 * L> A{};  // |nu| 2^(64L), r = nu / den
+    if (d <= F::max_d) {
+        const Big<L> Xs = shl<L>(ux.m, d), Ys = resize<L>(uy.m);
+        const long double t = to_ld(Ys) / to_ld(Xs);  // Y / X in [0, 1]
+        k = static_cast<u64>(t * 128 + 0.5L);
+        const Big<L> kX = resize<L>(mul(Xs, Big<1>{k})), kY = resize<L>(mul(Ys, Big<1>{k}));  // below 2^(P + 48)
+        const Big<L> nu = sub(shl<L>(Ys, 7), kX);
+        den = add(shl<L>(Xs, 7), kY);
+        r_neg = negative(nu);
+        A = shl<2 * L>(r_neg ? neg(nu) : nu, static_cast<int>(64 * L));
+    } else if (d >= 9 && d <= F::far_d) {  // k = 0 and r = Y/X = M_y / (M_x 2^d), below 2^(1 - d) <= 2^-8
+        den = resize<L>(ux.m);
+        A = shl<2 * L>(uy.m, static_cast<int>(64 * L) - d);
+    } else {
+        return false;
+    }
     const long double inv_den = 1.0L / to_ld(den);
     Big<L> Q{};
     Big<2 * L> rem = A;  // A - den Q, exact, updated by each correction
@@ -502,13 +543,18 @@ template <class S> bool atan2_fixed(const S& y, const S& x, Big<AtanFormat<S>::L
     }
     if (!converged) return false;
     const Big<L> r2 = mulhi(Q, Q);
-    const Big<2> q2 = horner(tables.inv_odd2[F::top], leading<2>(r2), tables.inv_odd2, F::top - 1, F::two_limb_low);
     Big<L> q{};
-    if constexpr (L == 4) {
-        const Big<3> q3 = horner(Big<3>{0, q2[0], q2[1]}, leading<3>(r2), tables.inv_odd3, F::two_limb_low - 1, F::three_limb_low);
-        q = horner(Big<4>{0, q3[0], q3[1], q3[2]}, r2, tables.inv_odd, F::three_limb_low - 1, 1);
+    if constexpr (L == 2) {
+        const Big<1> q1 = horner(tables.inv_odd1[F::top], leading<1>(r2), tables.inv_odd1, F::top - 1, F::one_limb_low);
+        q = horner(Big<2>{0, q1[0]}, r2, tables.inv_odd, F::one_limb_low - 1, 1);
     } else {
-        q = horner(Big<3>{0, q2[0], q2[1]}, r2, tables.inv_odd, F::two_limb_low - 1, 1);
+        const Big<2> q2 = horner(tables.inv_odd2[F::top], leading<2>(r2), tables.inv_odd2, F::top - 1, F::two_limb_low);
+        if constexpr (L == 4) {
+            const Big<3> q3 = horner(Big<3>{0, q2[0], q2[1]}, leading<3>(r2), tables.inv_odd3, F::two_limb_low - 1, F::three_limb_low);
+            q = horner(Big<4>{0, q3[0], q3[1], q3[2]}, r2, tables.inv_odd, F::three_limb_low - 1, 1);
+        } else {
+            q = horner(Big<3>{0, q2[0], q2[1]}, r2, tables.inv_odd, F::two_limb_low - 1, 1);
+        }
     }
     const Big<L + 1> ar = resize<L + 1>(sub(Q, mulhi(Q, mulhi(r2, q))));
     th = r_neg ? sub(tables.atan_k[k], ar) : add(tables.atan_k[k], ar);
@@ -517,12 +563,11 @@ template <class S> bool atan2_fixed(const S& y, const S& x, Big<AtanFormat<S>::L
 }
 
 /// \p th (units of \f$2^{-64L}\f$, within 3.2 of the angle) rounded to nearest in \p S, or false where its
-/// leading \f$P\f$ bits leave fewer than \f$64L - 41 - P\f$ below them or the bits below lie within 8 units
+/// leading \f$P\f$ bits leave fewer than F::min_guard below them or the bits below lie within 8 units
 /// of the midpoint (Ziv's test: over twice the error bound, so a true result is the correctly rounded
 /// angle).
-template <class S> bool round_fixed(const Big<AtanFormat<S>::L + 1>& th, S& result)
+template <class S, class F = AtanFormat<S>> bool round_fixed(const Big<F::L + 1>& th, S& result)
 {
-    using F = AtanFormat<S>;
     constexpr std::size_t N = F::L + 1;
     int lead = -1;
     for (std::size_t i = N; i-- > 0;)
@@ -531,7 +576,7 @@ template <class S> bool round_fixed(const Big<AtanFormat<S>::L + 1>& th, S& resu
             break;
         }
     const int sh = lead - (F::P - 1);  // bits below the significand
-    if (sh < static_cast<int>(64 * F::L) - 41 - F::P) return false;
+    if (sh < F::min_guard) return false;
     Big<N> tail = th;
     {
         const std::size_t full = static_cast<std::size_t>(sh / 64);
@@ -562,9 +607,16 @@ template <class S> bool round_fixed(const Big<AtanFormat<S>::L + 1>& th, S& resu
 }
 
 /// \f$\operatorname{atan2}(y, x)\f$ in the first quadrant for mp50 and float128, correctly rounded
-/// (atan2_fixed(), then round_fixed()), or false when that path does not decide it.
+/// (atan2_fixed(), then round_fixed()), or false when that path does not decide it. For float128 the
+/// short format first (AtanFormatF128Short), then, where it does not apply or decide, the three-limb one:
+/// both results are the correctly rounded angle, so the same bits.
 template <class S> [[gnu::noinline]] bool atan2_rn(const S& y, const S& x, S& result)
 {
+    if constexpr (std::is_same_v<S, float128>) {
+        using F = AtanFormatF128Short;
+        Big<F::L + 1> th{};
+        if (atan2_fixed<S, F>(y, x, th) && round_fixed<S, F>(th, result)) return true;
+    }
     Big<AtanFormat<S>::L + 1> th{};
     return atan2_fixed(y, x, th) && round_fixed(th, result);
 }
