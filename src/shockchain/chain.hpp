@@ -173,7 +173,7 @@ template <class S> void refresh_regimes(const ChainModel<S>& md, ChainState<S>& 
 }
 
 namespace detail {
-/// The virgin elastic branch of update() (as update_deferred() evaluates it, with detail::elastic_force())
+/// The virgin elastic branch of update() (eq. (3) by detail::elastic_force())
 /// on the contacts \f$j \in [b, e)\f$, with no branch: general_law_block() takes it for a block in which
 /// no contact has yielded or yields now (block_all_virgin()), and for every block of the Hertz model with
 /// adhesion. Out of line, as general_law_lanes().
@@ -197,7 +197,7 @@ template <bool Monitor, bool Adhesion, class S>
     }
 }
 
-/// Whether every contact of \f$[b, e)\f$ is on the virgin branch of update_deferred() at the current
+/// Whether every contact of \f$[b, e)\f$ is on the virgin branch of update() at the current
 /// overlaps: none has yielded, and \f$h \le 0\f$ or \f$h < h_y\f$ for each.
 template <class S>
 bool block_all_virgin(const ContactLaw<S>& pp, const S* __restrict u, const std::uint64_t* __restrict fl, std::size_t b,
@@ -243,11 +243,11 @@ template <bool Monitor, bool Adhesion, class S>
         const word w = fl[j], r = w & H::regime_mask;
         const bool yielded = (w & H::yielded_bit) != 0;
         const S h0 = H0[j], a0 = A0[j], h_prev = HP[j];
-        // update_deferred(): virgin below h_y, plastic when yielding now or at or beyond h0, else eq. (15).
+        // update(): virgin below h_y, plastic when yielding now or at or beyond h0, else eq. (15).
         const bool virgin = (!yielded) & (le(h, S(0)) | lt(h, h_y));
         const bool plastic = (!virgin) & ((!yielded) | ge(h, h0));
         const bool between = (!virgin) & (!plastic);
-        // unloading_values(): s, and x = a/a0 (eqs. (13)-(14)); plastic_values(): a0 by eq. (9). One root.
+        // s, and x = a/a0 (eqs. (13)-(14)) of eq. (15); a0 by eq. (9) of the plastic branch. One root.
         const S s = (h0 - h) / (dpa * a0);
         const S q = sqrt_rn(plastic ? two_c2_R0 * h : (S(1) - s) * (S(1) + s));
         const S a = plastic ? q : a0 * q;  // the contact radius of the branch
@@ -257,10 +257,10 @@ template <bool Monitor, bool Adhesion, class S>
             F_pl += F_ad;
             F_un += F_ad;
         }
-        const bool opens = between & ge(s, S(1));                             // unloading_fixup(): open
+        const bool opens = between & ge(s, S(1));                             // update(): open
         const bool series = between & (!ge(s, S(1))) & lt(q * q, sixteenth);  // !closed_form(x)
         const bool elastic = virgin & positive(h);
-        // The labels of update_deferred() and unloading_fixup().
+        // The labels of update().
         const word same = r == w_pl ? w_un : r;
         const word rose = (gt(h, h_prev) | (r == w_op)) ? w_re : same;
         const word label = lt(h, h_prev) ? w_un : rose;
@@ -293,8 +293,8 @@ template <bool Monitor, bool Adhesion, class S>
 ///    their square roots (the argument of the first is \f$2c^2R_0h\f$, eq. (9), or \f$(1-s)(1+s)\f$,
 ///    eqs. (13)-(14); that of the second the contact radius \f$a_0\f$ or \f$a_0x\f$ of
 ///    the adhesion term), and selects the result of its branch: the force, the stiffness, the regime
-///    label, \f$h_0\f$, \f$a_0\f$, and opened at \f$s \ge 1\f$ (update_deferred(), plastic_values(),
-///    unloading_values(), unloading_fixup() for an opening contact). A contact that needs more is marked;
+///    label, \f$h_0\f$, \f$a_0\f$, and opened at \f$s \ge 1\f$ (the branches of update()). A contact that
+///    needs more is marked;
 /// 2. the marked ones, if any: the virgin elastic branch (eq. (3), detail::elastic_force()) and eq. (15)
 ///    where its bracket takes the series (unloading::force()), one contact at a time.
 ///

@@ -105,8 +105,10 @@ private:
 // ---------------------------------------------------------------------------------------------------
 // The reference law.
 
-/// update() as written before it was split into update_deferred(), plastic_values(), unloading_values()
-/// and unloading_fixup(): one branch per regime, eq. (15) through unloading::force().
+/// update() as first written, kept here as the fixed reference of the kernel and of update() itself:
+/// one branch per regime, eq. (15) through unloading::force() with and without adhesion. (update() was
+/// once split into deferred parts for an earlier kernel, and is one function again; this copy held it
+/// bitwise through both changes.)
 template <bool WithStiffness, class S>
 S branchwise_update(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S* k_rep)
 {

@@ -146,106 +146,6 @@ template <class S> S plastic_force(const ContactLaw<S>& law, const S& h, const S
 }
 } // namespace detail
 
-namespace detail {
-/// What update_deferred() has left to evaluate.
-enum class Pending : std::uint8_t {
-    none,       ///< nothing: the force is set
-    plastic,    ///< the plastic branch: \f$a_0\f$, the force and the stiffness by plastic_values()
-    unloading,  ///< the branch of eq. (15): unloading_values(), then unloading_fixup() if needs_fixup()
-};
-
-/// update() without its square roots, divisions and arctangent on the plastic and unloading branches:
-/// the regime, the labels and \f$h_0\f$ are set, and the rest is left to plastic_values() or
-/// unloading_values(). Every other branch (virgin elastic, the Hertz and linear models) is evaluated here.
-/// The chain kernel for double, detail::general_law_lanes() in src/shockchain/chain.hpp, evaluates the
-/// same operations for a block of contacts with selects in place of these branches (and is held bitwise
-/// to update(), tests/chain/test_chain_kernel.cpp).
-/// Comparisons through lt()/gt()/ge()/positive() (the raw __float128 for float128) and square roots through
-/// sqrt_rn() (the same correctly rounded value): identical results, fewer classifications.
-template <bool WithStiffness, class S>
-[[gnu::always_inline]] inline Pending update_deferred(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S& F,
-                                                      S* k_rep)
-{
-    Pending pending = Pending::none;
-    const bool loaded = positive(h);
-    if (law.p.model == ContactModel::hertz) {
-        c.regime = loaded ? Regime::elastic : Regime::separated;
-        F = loaded ? detail::elastic_force(law, h) : S(0);
-        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
-    } else if (law.p.model == ContactModel::plastic_linear) {
-        c.regime = loaded ? Regime::plastic : Regime::separated;
-        F = loaded ? detail::plastic_force(law, h, storakers::contact_radius(law.p.c2, law.p.R0, h)) : S(0);
-        if constexpr (WithStiffness) *k_rep = loaded ? law.k : S(0);
-    } else if (!c.yielded && (le(h, S(0)) || lt(h, law.h_y))) {  // h <= 0 also when h_y = 0 (net-force rule)
-        c.regime = loaded ? Regime::elastic : Regime::separated;
-        F = loaded ? detail::elastic_force(law, h) : S(0);
-        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
-    } else {
-        // Plastic when yielding now or at or beyond h0: h0 = h. Otherwise on eq. (15), labelled by the
-        // direction of h (unloading_fixup() relabels a contact that has opened).
-        const bool plastic = !c.yielded | ge(h, c.h0);
-        const Regime r = c.regime;
-        const Regime same = r == Regime::plastic ? Regime::unloading : r;
-        const Regime rose = (gt(h, c.h_prev) | (r == Regime::open)) ? Regime::reloading : same;
-        const Regime label = lt(h, c.h_prev) ? Regime::unloading : rose;
-        c.yielded = true;
-        c.h0 = plastic ? h : c.h0;
-        c.regime = plastic ? Regime::plastic : label;
-        pending = plastic ? Pending::plastic : Pending::unloading;
-    }
-    c.h_prev = h;
-    return pending;
-}
-
-/// The plastic branch at overlap \p h, without branches: \f$a_0\f$ by eq. (9), the force eq. (8) (with the
-/// adhesion term when \p Adhesion) and, for the stability monitor, the unloading stiffness \f$2E^*a_0\f$ the
-/// contact may switch to on the next step (it exceeds the plastic tangent \f$k\f$, so that a step at the
-/// stability limit is never taken blind); \p k only with \p WithStiffness.
-template <bool Adhesion, bool WithStiffness, class S>
-[[gnu::always_inline]] inline void plastic_values(const ContactLaw<S>& law, const S& h, S& a0, S& F, S& k)
-{
-    a0 = sqrt_rn(law.two_c2_R0 * h);
-    F = law.k * h;  // detail::plastic_force()
-    if constexpr (Adhesion) F += adhesion::force(law.A, a0);
-    if constexpr (WithStiffness) k = unloading::stiffness_repulsive(law.p.E_star, a0);
-}
-
-/// The branch of eq. (15) at overlap \p h of a contact with history \f$(h_0, a_0)\f$, without branches:
-/// \f$s = (h_0 - h)/\delta\f$, \f$x = a/a_0\f$ by eqs. (13)-(14), the force
-/// unloading::force_closed() (its adhesion term only with \p Adhesion: without, it is \f$-0\f$ and adding it
-/// changes no bit) and, with \p WithStiffness, the repulsive stiffness \f$2E^*a\f$. needs_fixup() tells
-/// whether unloading_fixup() must correct them.
-template <bool Adhesion, bool WithStiffness, class S>
-[[gnu::always_inline]] inline void unloading_values(const ContactLaw<S>& law, const S& h, const S& h0, const S& a0, S& s,
-                                                    S& x, S& F, S& k)
-{
-    s = (h0 - h) / (law.delta_per_a0 * a0);
-    x = unloading::x_of_s(s);  // NaN for s > 1: replaced by unloading_fixup()
-    if constexpr (Adhesion) F = unloading::force_closed(law.p.p0, a0, law.A, x, s);
-    else F = unloading::force_repulsive_closed(law.p.p0, a0, x, s);
-    if constexpr (WithStiffness) k = unloading::stiffness_repulsive(law.p.E_star, a0 * x);
-}
-
-/// Whether unloading_values() at \p s, \p x needs unloading_fixup(): \f$s \ge 1\f$ (open) or \f$x^2 < 1/16\f$
-/// (the series of g_bracket()).
-template <class S> bool needs_fixup(const S& s, const S& x) { return ge(s, S(1)) || !unloading::closed_form(x); }
-
-/// The cases unloading_values() leaves: the contact has opened (\f$s \ge 1\f$: no force, labelled open) or
-/// the bracket of eq. (15) takes its series (unloading::force()).
-template <bool WithStiffness, class S>
-void unloading_fixup(const ContactLaw<S>& law, ContactHistory<S>& c, const S& s, const S& x, S& F, S* k_rep)
-{
-    if (ge(s, S(1))) {
-        c.regime = Regime::open;
-        c.opened = true;
-        F = S(0);
-        if constexpr (WithStiffness) *k_rep = S(0);
-    } else {
-        F = unloading::force(law.p.p0, c.a0, law.A, x, s);
-    }
-}
-} // namespace detail
-
 /// Evaluate the elastoplastic law at overlap \p h and advance the history: the one transition switch.
 /// - virgin: \f$h \le 0\f$ separated; \f$h < h_y\f$ Hertz eq. (3) (+ adhesion); else yield.
 /// - yielded, \f$h \ge h_0\f$: plastic eq. (8) (+ adhesion) with the new \f$h_0 = h\f$, \f$a_0\f$ from eq. (9).
@@ -258,26 +158,60 @@ void unloading_fixup(const ContactLaw<S>& law, ContactHistory<S>& c, const S& s,
 ///        for the stability monitor: \f$2E^*a\f$ on the elastic and unloading branches; on the plastic
 ///        branch the unloading stiffness \f$2E^*a_0\f$ it may switch to on the next step (\f$> k\f$); 0 open.
 /// \return the normal force [N], compression positive.
+///
+/// One branch per regime. The chain kernel for double, detail::general_law_lanes() in
+/// src/shockchain/chain.hpp, evaluates the same operations for a block of contacts with selects in
+/// place of these branches, and is held bitwise to update() (tests/chain/test_chain_kernel.cpp).
+/// Comparisons go through lt()/gt()/ge()/positive() (the raw __float128 for float128) and square roots
+/// through sqrt_rn() (the same correctly rounded value): identical results, fewer classifications.
+/// Without adhesion the unloading branch takes unloading::force_repulsive(), so that such a scene
+/// evaluates no adhesion term (with \f$A = 0\f$ that term is \f$-0\f$, and adding it would change no bit).
 template <bool WithStiffness = false, class S>
 S update(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S* k_rep = nullptr)
 {
-    S F, k;
-    switch (detail::update_deferred<WithStiffness>(law, c, h, F, k_rep)) {
-    case detail::Pending::none: break;
-    case detail::Pending::plastic:
-        if (law.p.adhesion) detail::plastic_values<true, WithStiffness>(law, h, c.a0, F, k);
-        else detail::plastic_values<false, WithStiffness>(law, h, c.a0, F, k);
-        if constexpr (WithStiffness) *k_rep = k;
-        break;
-    case detail::Pending::unloading: {
-        S s, x;
-        if (law.p.adhesion) detail::unloading_values<true, WithStiffness>(law, h, c.h0, c.a0, s, x, F, k);
-        else detail::unloading_values<false, WithStiffness>(law, h, c.h0, c.a0, s, x, F, k);
-        if constexpr (WithStiffness) *k_rep = k;
-        if (detail::needs_fixup(s, x)) detail::unloading_fixup<WithStiffness>(law, c, s, x, F, k_rep);
-        break;
+    S F;
+    const bool loaded = positive(h);
+    const bool virgin = law.p.model == ContactModel::hertz ||
+                        (law.p.model == ContactModel::elastoplastic && !c.yielded && (le(h, S(0)) || lt(h, law.h_y)));
+    if (virgin) {  // eq. (3) (+ adhesion); h <= 0 also when h_y = 0 (net-force rule)
+        c.regime = loaded ? Regime::elastic : Regime::separated;
+        F = loaded ? detail::elastic_force(law, h) : S(0);
+        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
+    } else if (law.p.model == ContactModel::plastic_linear) {  // eq. (8) as a reversible spring
+        c.regime = loaded ? Regime::plastic : Regime::separated;
+        F = loaded ? detail::plastic_force(law, h, storakers::contact_radius(law.p.c2, law.p.R0, h)) : S(0);
+        if constexpr (WithStiffness) *k_rep = loaded ? law.k : S(0);
+    } else if (!c.yielded || ge(h, c.h0)) {  // yielding now, or at or beyond h0: eq. (8), a0 by eq. (9)
+        c.yielded = true;
+        c.h0 = h;
+        c.a0 = sqrt_rn(law.two_c2_R0 * h);
+        c.regime = Regime::plastic;
+        F = detail::plastic_force(law, h, c.a0);
+        if constexpr (WithStiffness) *k_rep = unloading::stiffness_repulsive(law.p.E_star, c.a0);
+    } else {  // eq. (15) below h0: s = (h0 - h)/delta, x = a/a0 by eqs. (13)-(14)
+        // The closed form of the bracket first, with no branch (it does not wait for the tests below,
+        // which rarely fail; testing first took 1.07x the time in the rows law/double/2 of bench_kernels).
+        const S s = (c.h0 - h) / (law.delta_per_a0 * c.a0);
+        const S x = unloading::x_of_s(s);  // NaN for s > 1, where the contact has opened (below)
+        F = law.p.adhesion ? unloading::force_closed(law.p.p0, c.a0, law.A, x, s)
+                           : unloading::force_repulsive_closed(law.p.p0, c.a0, x, s);
+        if constexpr (WithStiffness) *k_rep = unloading::stiffness_repulsive(law.p.E_star, c.a0 * x);
+        // Labelled by the direction of h; a contact that was plastic or open and has not moved is
+        // unloading or reloading respectively.
+        if (lt(h, c.h_prev)) c.regime = Regime::unloading;
+        else if (gt(h, c.h_prev) || c.regime == Regime::open) c.regime = Regime::reloading;
+        else if (c.regime == Regime::plastic) c.regime = Regime::unloading;
+        if (ge(s, S(1))) {  // a = 0: the contact has opened
+            c.regime = Regime::open;
+            c.opened = true;
+            F = S(0);
+            if constexpr (WithStiffness) *k_rep = S(0);
+        } else if (!unloading::closed_form(x)) {  // the series of the bracket
+            F = law.p.adhesion ? unloading::force(law.p.p0, c.a0, law.A, x, s)
+                               : unloading::force_repulsive(law.p.p0, c.a0, x, s);
+        }
     }
-    }
+    c.h_prev = h;
     return F;
 }
 
