@@ -8,7 +8,9 @@
 /// atan2_q1() is within the bound of its route, u(1 + 2^-25) for mp50 and 3 u (bounds::atan2_u) for
 /// float128, where the angle is in the normal range. And (op 4) the float128 addition, subtraction,
 /// multiplication and comparisons of src/shockchain/f128_arith.cpp give libgcc's results bit for bit
-/// on any two bit patterns (tests/support/f128_agreement.hpp).
+/// on any two bit patterns (tests/support/f128_agreement.hpp). Op 5 is op 1 with the second operand's
+/// exponent set within 127 of the first's: arbitrary bits seldom have exponents that close, and those
+/// are the domain of the two-limb float128 atan2 (limbs::AtanFormatF128Short: 0-7 and 9-120 apart).
 #include "shockchain/scalar_math.hpp"
 #ifdef SHOCKCHAIN_FAST_F128
 #include "support/f128_agreement.hpp"
@@ -16,6 +18,7 @@
 
 #include <boost/multiprecision/cpp_int.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -83,13 +86,25 @@ template <class S> void check_atan2(S y, S x)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
     if (size < 1) return 0;
-    const std::uint8_t op = data[0] % 5;
+    const std::uint8_t op = data[0] % 6;
     const std::uint8_t* p = data + 1;
     const std::size_t n = size - 1;
     if (op == 0 && n >= 16) check_sqrt(f128_from(p));
     if (op == 1 && n >= 32) check_atan2(f128_from(p), f128_from(p + 16));
     if (op == 2 && n >= 23) check_sqrt(mp50_from(p));
     if (op == 3 && n >= 46) check_atan2(mp50_from(p), mp50_from(p + 23));
+    if (op == 5 && n >= 33) {
+        std::uint8_t b[32];
+        std::memcpy(b, p, sizeof b);
+        std::uint16_t ey = 0, ex = 0;  // the biased exponents, bits 112-126 (bytes 14-15, little-endian)
+        std::memcpy(&ey, b + 14, 2);
+        ey &= 0x7fff;
+        const int e = std::clamp(static_cast<int>(ey) + static_cast<std::int8_t>(p[32]), 1, 0x7ffe);
+        std::memcpy(&ex, b + 30, 2);
+        ex = static_cast<std::uint16_t>((ex & 0x8000) | e);
+        std::memcpy(b + 30, &ex, 2);
+        check_atan2(f128_from(b), f128_from(b + 16));
+    }
 #ifdef SHOCKCHAIN_FAST_F128
     if (op == 4 && n >= 32) {
         __float128 x, y;

@@ -16,7 +16,7 @@ cp "$root"/paper_figures/scenes/*.toml "$work/scene/" 2>/dev/null || true
 i=0; for f in "$root"/verification/reference/data/*.csv; do [ $i -lt 6 ] || break; head -c 4000 "$f" > "$work/csv/$i.csv"; i=$((i+1)); done
 printf '0,1e-7,2e-7,1e-6,0.9e-6' > "$work/path/seed1"
 head -c 256 /dev/urandom > "$work/law/seed1"
-for op in 0 1 2 3 4; do { printf "\\x0$op"; head -c 48 /dev/urandom; } > "$work/limbs/seed$op"; done
+for op in 0 1 2 3 4 5; do { printf "\\x0$op"; head -c 48 /dev/urandom; } > "$work/limbs/seed$op"; done
 status=0
 run() {
   local target=$1 corpus=$2
