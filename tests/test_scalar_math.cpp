@@ -16,6 +16,7 @@
 #include <boost/multiprecision/cpp_int.hpp>
 
 #include <random>
+#include <type_traits>
 
 using namespace shockchain;
 using namespace shockchain::test;
@@ -270,14 +271,15 @@ TEMPLATE_TEST_CASE("limb atan2: the fixed-point angle is within 3.2 units of its
     CHECK(declined <= 1);  // declines need the bits below the significand within 8 units of the midpoint
 }
 
-TEST_CASE("limb atan2, float128 short format: within 3.2 units of 2^-128, correctly rounded, the bits of the three-limb format", "[unit]")
+TEMPLATE_TEST_CASE("limb atan2, short formats: within 3.2 units of their last bit, correctly rounded, the bits of the longer format", "[unit]",
+                   lb::AtanFormatF128Short, lb::AtanFormatMp50Short)
 {
-    // Over the whole domain of AtanFormatF128Short: exponent differences 0..7 (k from the table) and
-    // 9..120 (k = 0, the start of unloading: s << x), in both orders; the unit circle and y = x.
-    // Oracles: a 100-digit atan2 for the stated error and for correct rounding, and the three-limb
-    // format (an independent evaluation) for the same bits where both decide.
-    using S = float128;
-    using F = lb::AtanFormatF128Short;
+    // Over the whole domain of the short format (float128: 2 limbs, mp50: 3): exponent differences up
+    // to max_d (k from the table) and 9..far_d (k = 0, the start of unloading: s << x), in both orders;
+    // the unit circle and y = x. Oracles: a 100-digit atan2 for the stated error and for correct
+    // rounding, and the longer format (an independent evaluation) for the same bits where both decide.
+    using F = TestType;
+    using S = std::conditional_t<std::is_base_of_v<lb::AtanFormat<float128>, F>, float128, mp50>;
     constexpr std::size_t L = F::L;
     std::mt19937_64 g(128);
     std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -287,7 +289,7 @@ TEST_CASE("limb atan2, float128 short format: within 3.2 units of 2^-128, correc
     std::size_t decided = 0, not_rn = 0, declined = 0, differs = 0, taken = 0, large = 0, large_declined = 0;
     for (int i = 0; i < 6000; ++i) {
         S y = full(), x = full();
-        const int d = i % 121;
+        const int d = i % (F::far_d + 1);
         switch (i % 4) {
         case 1: x = S(U(g)); y = sqrt_rn((S(1) - x) * (S(1) + x)); break;
         case 2: y = ldexp(y, -d); break;
@@ -336,16 +338,17 @@ TEST_CASE("limb atan2, float128 short format: within 3.2 units of 2^-128, correc
     CHECK(large >= 4000);
     CHECK(large_declined * 4096 <= 17 * large);
     CHECK(decided + declined == taken);
-    // The edges: d = 8 and d > 120 go to the three-limb format; so do zero and subnormals.
+    // The edges: beyond max_d and far_d the longer format takes them (and d = 8 for float128, whose
+    // reduction would not fit two limbs there); so do zero and, for float128, subnormals.
     const S one(1);
     lb::Big<L + 1> th{};
-    CHECK(lb::atan2_fixed<S, F>(one, ldexp(one, 7), th));
-    CHECK(!lb::atan2_fixed<S, F>(one, ldexp(one, 8), th));
+    CHECK(lb::atan2_fixed<S, F>(one, ldexp(one, F::max_d), th));
+    CHECK(lb::atan2_fixed<S, F>(one, ldexp(one, 8), th) == (F::max_d >= 8));
     CHECK(lb::atan2_fixed<S, F>(ldexp(one, 9), one, th));
-    CHECK(lb::atan2_fixed<S, F>(ldexp(one, 120), one, th));
-    CHECK(!lb::atan2_fixed<S, F>(ldexp(one, 121), one, th));
+    CHECK(lb::atan2_fixed<S, F>(ldexp(one, F::far_d), one, th));
+    CHECK(!lb::atan2_fixed<S, F>(ldexp(one, F::far_d + 1), one, th));
     CHECK(!lb::atan2_fixed<S, F>(S(0), one, th));
-    CHECK(!lb::atan2_fixed<S, F>(std::numeric_limits<S>::denorm_min(), one, th));
+    if constexpr (std::is_same_v<S, float128>) CHECK(!lb::atan2_fixed<S, F>(std::numeric_limits<S>::denorm_min(), one, th));
 }
 
 TEST_CASE("mp50 atan2: outside the fast path atan2_q1 takes the wide route", "[unit]")

@@ -409,6 +409,32 @@ struct AtanFormatF128Short : AtanFormat<float128> {
     static constexpr std::size_t top = 7, one_limb_low = 4;  // q_7..q_4, q_3..q_1
 };
 
+/// The short mp50 format of atan2_fixed(): three fraction limbs, \f$U = 2^{-192}\f$, as AtanFormatF128Short
+/// is to float128's three. An angle of \f$1/4\f$ or more leaves at least \f$192 - 2 - 167 = 23\f$ bits below
+/// its 168-bit significand, so Ziv's test decides all but about \f$17/2^{23}\f$ of them.
+/// - Exponents \f$d \le 8\f$ apart: \f$\nu\f$ and \f$\delta\f$ as in the other formats, exact in three limbs
+///   (\f$\delta < 2^{168 + 7 + 8 + 1} = 2^{184}\f$).
+/// - \f$9 \le d \le 180\f$: \f$k = 0\f$, \f$r\f$ from \f$2^{192-d} M_y\f$ (six limbs) over \f$M_x\f$, as in
+///   AtanFormatF128Short.
+///
+/// The series of the three-limb float128 format (to \f$q_{11}\f$: truncation \f$2^{-200}/25 < 2^{-8}U\f$;
+/// \f$q_{11}..q_4\f$ in two limbs, weighed by \f$|r|^9 \le 2^{-72}\f$: \f$2^{-200} = 2^{-8}U\f$), in place of the
+/// four-limb format's 15 terms in up to four limbs.
+struct AtanFormatMp50Short : AtanFormat<mp50> {
+    static constexpr std::size_t L = 3;
+    static constexpr int max_d = 8, far_d = 180, min_guard = 12;
+    static constexpr std::size_t top = 11, two_limb_low = 4;  // q_11..q_4, q_3..q_1
+};
+
+/// The short format that atan2_rn() tries first for \p S.
+template <class S> struct AtanShort;
+template <> struct AtanShort<float128> {
+    using type = AtanFormatF128Short;
+};
+template <> struct AtanShort<mp50> {
+    using type = AtanFormatMp50Short;
+};
+
 /// The fixed-point tables of atan2_fixed(), in units of \f$U = 2^{-64L}\f$: \f$\arctan(k/128)\f$,
 /// \f$k = 0 \ldots 128\f$, and \f$\pi/2\f$ (\f$L + 1\f$ limbs) rounded to nearest from Boost at 320 bits, and
 /// \f$\lfloor 2^{64j}/(2n+1) \rfloor\f$ in \f$j = L\f$, 3 (for \f$L \ge 3\f$), 2 and 1 limbs (exact integer division; the shorter ones
@@ -468,8 +494,9 @@ template <std::size_t J, std::size_t N> Big<J> leading(const Big<N>& a)
 }
 
 /// \f$\operatorname{atan2}(y, x)\f$ in the first quadrant in fixed point, for mp50 and float128: \p th in units
-/// of \f$U = 2^{-64L}\f$ (\f$L\f$ = 4 and 3 limbs of the formats AtanFormat, 2 of AtanFormatF128Short) within
-/// 3.2 U, or false for arguments outside this path (the caller then takes another route).
+/// of \f$U = 2^{-64L}\f$ within 3.2 U, or false for arguments outside this path (the caller then takes
+/// another route). \f$L\f$ is 4 and 3 limbs for mp50 and float128 in the formats AtanFormat, 3 and 2 in
+/// the short formats AtanFormatMp50Short and AtanFormatF128Short.
 ///
 /// Taken for finite \f$x, y > 0\f$ (normal, for float128) whose binary exponents differ by at most
 /// F::max_d: 40 (so \f$\theta \ge 2^{-41}\f$); the short format also takes \f$9 \le d \le\f$ F::far_d with
@@ -607,13 +634,13 @@ template <class S, class F = AtanFormat<S>> bool round_fixed(const Big<F::L + 1>
 }
 
 /// \f$\operatorname{atan2}(y, x)\f$ in the first quadrant for mp50 and float128, correctly rounded
-/// (atan2_fixed(), then round_fixed()), or false when that path does not decide it. For float128 the
-/// short format first (AtanFormatF128Short), then, where it does not apply or decide, the three-limb one:
-/// both results are the correctly rounded angle, so the same bits.
+/// (atan2_fixed(), then round_fixed()), or false when that path does not decide it. The short format
+/// first (AtanShort: AtanFormatF128Short, AtanFormatMp50Short), then, where it does not apply or decide,
+/// the longer one (AtanFormat): both results are the correctly rounded angle, so the same bits.
 template <class S> [[gnu::noinline]] bool atan2_rn(const S& y, const S& x, S& result)
 {
-    if constexpr (std::is_same_v<S, float128>) {
-        using F = AtanFormatF128Short;
+    {
+        using F = typename AtanShort<S>::type;
         Big<F::L + 1> th{};
         if (atan2_fixed<S, F>(y, x, th) && round_fixed<S, F>(th, result)) return true;
     }

@@ -135,9 +135,9 @@ template <class S> S atan2_q1_wide(const S& y, const S& x)
 ///
 /// Positive finite arguments (normal, for float128) whose exponents differ by at most 40 take
 /// limbs::atan2_rn() (src/shockchain/limb_kernels.hpp): the reduction and series of atan2_q1_wide() in
-/// fixed point on the significands' limbs (256 bits for mp50, 192 for float128, and 128 first for
-/// float128 where that decides: limbs::AtanFormatF128Short), within 3.2 units of the last bit, rounded
-/// once and correctly (Ziv's test). Where that test cannot decide, and for the
+/// fixed point on the significands' limbs (256 bits for mp50, 192 for float128; first 192 and 128 where
+/// those decide: limbs::AtanFormatMp50Short, limbs::AtanFormatF128Short), within 3.2 units of the last
+/// bit, rounded once and correctly (Ziv's test). Where that test cannot decide, and for the
 /// other arguments: for mp50 detail::atan2_q1_wide() (within \f$u(1 + 2^{-25})\f$), for float128
 /// libquadmath's `atan2q` (within 2.38 u in the sweep of verification/precision/atan2_sweep.cpp; it was
 /// the float128 route before, and the fast path replaces it in all but the rare cases).
