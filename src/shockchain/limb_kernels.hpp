@@ -499,8 +499,8 @@ template <std::size_t J, std::size_t N> Big<J> leading(const Big<N>& a)
 /// the short formats AtanFormatMp50Short and AtanFormatF128Short.
 ///
 /// Taken for finite \f$x, y > 0\f$ (normal, for float128) whose binary exponents differ by at most
-/// F::max_d: 40 (so \f$\theta \ge 2^{-41}\f$); the short format also takes \f$9 \le d \le\f$ F::far_d with
-/// \f$k = 0\f$ (AtanFormatF128Short). With \f$X \ge Y\f$ (else \f$\theta = \pi/2 - \operatorname{atan2}(x, y)\f$), the nearest
+/// F::max_d: 40 (so \f$\theta \ge 2^{-41}\f$) in AtanFormat; the short formats take up to 7 (float128) and
+/// 8 (mp50), and also \f$9 \le d \le\f$ F::far_d with \f$k = 0\f$ (AtanFormatF128Short, AtanFormatMp50Short). With \f$X \ge Y\f$ (else \f$\theta = \pi/2 - \operatorname{atan2}(x, y)\f$), the nearest
 /// \f$t_k = k/128\f$ to \f$Y/X\f$ and \f$X = M_x 2^{d} 2^{e_y - P + 1}\f$, \f$Y = M_y 2^{e_y - P + 1}\f$, the integers
 /// \f$\nu = 128 M_y - k M_x 2^{d}\f$ and \f$\delta = 128 M_x 2^{d} + k M_y\f$ are exact (\f$L\f$ limbs) and
 /// \f$r = \nu/\delta\f$, \f$|r| \le 2^{-8}(1 + 2^{-60})\f$, as in atan2_q1(). Then:
@@ -516,9 +516,10 @@ template <std::size_t J, std::size_t N> Big<J> leading(const Big<N>& a)
 /// - The terms of high order need fewer limbs: \f$q_n\f$ enters the angle multiplied by
 ///   \f$|r|^{2n+1} \le 2^{-8(2n+1)}\f$, so \f$q_n\f$ for \f$n \ge\f$ 8 (mp50; 4 for float128) is kept in two limbs
 ///   (unit \f$2^{-128}\f$, its error then below \f$2^{-6}\f$ U in the angle), for \f$n \ge 4\f$ (mp50) in three.
-///   In the short format \f$q_n\f$, \f$n \ge 4\f$, is kept in one limb (AtanFormatF128Short).
+///   In the two-limb float128 format \f$q_n\f$, \f$n \ge 4\f$, is kept in one limb (AtanFormatF128Short); the
+///   three-limb mp50 format splits as the three-limb float128 one (AtanFormatMp50Short).
 /// - round_fixed() then rounds it: the bits below the leading \f$P\f$, at least F::min_guard of them
-///   (\f$64L - 41 - P\f$: 47 for mp50, 38 for float128; 12 in the short format), decide unless they lie
+///   (\f$64L - 41 - P\f$: 47 for mp50, 38 for float128; 12 in the short formats), decide unless they lie
 ///   within 8 U of the midpoint.
 template <class S, class F = AtanFormat<S>> bool atan2_fixed(const S& y, const S& x, Big<F::L + 1>& th)
 {

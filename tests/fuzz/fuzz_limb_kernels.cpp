@@ -9,8 +9,9 @@
 /// float128, where the angle is in the normal range. And (op 4) the float128 addition, subtraction,
 /// multiplication and comparisons of src/shockchain/f128_arith.cpp give libgcc's results bit for bit
 /// on any two bit patterns (tests/support/f128_agreement.hpp). Op 5 is op 1 with the second operand's
-/// exponent set within 127 of the first's: arbitrary bits seldom have exponents that close, and those
-/// are the domain of the two-limb float128 atan2 (limbs::AtanFormatF128Short: 0-7 and 9-120 apart).
+/// biased exponent set to the first's plus a signed byte (-128 to 127): arbitrary bits seldom have
+/// exponents that close, and those are the domain of the two-limb float128 atan2
+/// (limbs::AtanFormatF128Short: 0-7 and 9-120 apart).
 #include "shockchain/scalar_math.hpp"
 #ifdef SHOCKCHAIN_FAST_F128
 #include "support/f128_agreement.hpp"
