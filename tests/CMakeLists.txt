@@ -82,7 +82,7 @@ shockchain_catch_test(test_chain_kernel SOURCES chain/test_chain_kernel.cpp CATE
 
 # CLI tests: shell scripts that run the built binary.
 find_program(SHOCKCHAIN_BASH bash REQUIRED)
-foreach(script contact_bad_input contact_output bench)
+foreach(script contact_bad_input contact_output bench ab)
   add_test(NAME "cli: ${script}"
            COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh $<TARGET_FILE:shockchain>
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -639,6 +639,56 @@ TEMPLATE_TEST_CASE("general_law_block gives the bits of update() for every conta
     }
 }
 
+namespace {
+/// general_law_lanes<Monitor>() on contacts [1, n) of a copy of \p st0, twice (mark[j - 1] for contact j);
+/// the second pass against the first, for every array it writes.
+template <bool Monitor, bool Adhesion>
+std::string second_pass_against_first(const ContactLaw<double>& law, const ChainState<double>& st0)
+{
+    ChainState<double> st = st0;
+    const std::size_t e = st.hist.size() - 1;
+    std::vector<std::uint64_t> mark(e), mark1(e);
+    const auto pass = [&](std::uint64_t* m) {
+        return detail::general_law_lanes<Monitor, Adhesion>(law, st.u.data(), st.f.data(), st.k_rep.data(),
+                                                            st.hist.flags.data(), st.hist.h0.data(), st.hist.a0.data(),
+                                                            st.hist.h_prev.data(), 1, e, m);
+    };
+    const std::uint64_t any1 = pass(mark1.data());
+    const ChainState<double> once = st;
+    const std::uint64_t any2 = pass(mark.data());
+    Diff d;
+    d.val("the OR of the marks", 0, int(any2), int(any1));
+    for (std::size_t j = 1; j < e; ++j) {
+        d.num("f", j, st.f[j], once.f[j]);
+        d.num("k_rep", j, st.k_rep[j], once.k_rep[j]);
+        d.hist(j, st.hist[j], once.hist[j]);
+        d.val("mark", j, int(mark[j - 1]), int(mark1[j - 1]));
+    }
+    return d.report();
+}
+} // namespace
+
+TEST_CASE("general_law_lanes is idempotent: a second pass at the same overlaps writes the bits of the first",
+          "[property]")
+{
+    // general_law_block() relies on it: it evaluates the last vector of a block that vectors do not
+    // fill as a second, overlapping call (src/shockchain/chain.hpp).
+    std::uint64_t seed = 20110599;
+    for (const NamedLaw<double>& nl : general_laws<double>()) {
+        if (nl.law.p.model != ContactModel::elastoplastic) continue;  // the kernel's model
+        INFO(nl.name);
+        const ChainState<double> st0 = Generator<double>(nl.law, seed++).state(n_particles);
+        require_every_path(nl.law, st0);
+        if (nl.law.p.adhesion) {
+            CHECK(second_pass_against_first<false, true>(nl.law, st0) == "");
+            CHECK(second_pass_against_first<true, true>(nl.law, st0) == "");
+        } else {
+            CHECK(second_pass_against_first<false, false>(nl.law, st0) == "");
+            CHECK(second_pass_against_first<true, false>(nl.law, st0) == "");
+        }
+    }
+}
+
 TEMPLATE_TEST_CASE("update() gives the bits of the branchwise law it was rearranged from", "[property]", double,
                    float128)
 {
