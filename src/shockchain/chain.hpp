@@ -173,10 +173,38 @@ template <class S> void refresh_regimes(const ChainModel<S>& md, ChainState<S>& 
 }
 
 namespace detail {
+/// Doubles per vector register of the target: the width in which g++ vectorises general_law_lanes() (a
+/// guess for another compiler; any value gives the same bits: in_vectors()).
+#if defined(__AVX512F__)
+inline constexpr std::size_t simd_doubles = 8;
+#elif defined(__AVX__)
+inline constexpr std::size_t simd_doubles = 4;
+#else
+inline constexpr std::size_t simd_doubles = 1;
+#endif
+
+/// \p lanes on \f$[b, e)\f$ as whole vectors of simd_doubles contacts, with no scalar remainder: first on the
+/// last vector's worth \f$[e - W, e)\f$, then on the contacts that fill whole vectors from \f$b\f$, so that
+/// up to \f$W - 1\f$ contacts are evaluated twice (a block shorter than \f$W\f$ takes one call). For an
+/// idempotent \p lanes (general_law_lanes(): a second call at the same overlaps writes what the first
+/// wrote) that changes no bit. The short call first: its latency then overlaps the long one
+/// (1.05x against 1.03x the other way round on the paper bench, 9 interleaved rounds). Returns the OR of
+/// the calls' results.
+template <class Lanes> auto in_vectors(std::size_t b, std::size_t e, Lanes&& lanes)
+{
+    constexpr std::size_t W = simd_doubles;
+    const std::size_t full = e - (e - b) % W;
+    if (full == e || e - b < W) return lanes(b, e);
+    const auto last = lanes(e - W, e);
+    return last | lanes(b, full);
+}
+
 /// The virgin elastic branch of update() (eq. (3) by detail::elastic_force())
 /// on the contacts \f$j \in [b, e)\f$, with no branch: general_law_block() takes it for a block in which
 /// no contact has yielded or yields now (block_all_virgin()), and for every block of the Hertz model with
-/// adhesion. Out of line, as general_law_lanes().
+/// adhesion. Out of line, as general_law_lanes(). It keeps the loop's scalar remainder: through
+/// in_vectors() the Hertz rows h100g and h100a took 1.08-1.09x the time (7 interleaved rounds), the remainder
+/// of this short chain of latencies being cheaper than a second call.
 template <bool Monitor, bool Adhesion, class S>
 [[gnu::noinline]] void elastic_lanes(const ContactLaw<S>& pp, const S* __restrict u, S* __restrict f, S* __restrict kr,
                                      std::uint64_t* __restrict fl, S* __restrict HP, std::size_t b, std::size_t e)
@@ -214,16 +242,6 @@ bool block_all_virgin(const ContactLaw<S>& pp, const S* __restrict u, const std:
     return virgin != 0;
 }
 
-/// Doubles per vector register of the target: the width in which g++ vectorises general_law_lanes() (a
-/// guess for another compiler; any value gives the same bits, see general_law_block()).
-#if defined(__AVX512F__)
-inline constexpr std::size_t simd_doubles = 8;
-#elif defined(__AVX__)
-inline constexpr std::size_t simd_doubles = 4;
-#else
-inline constexpr std::size_t simd_doubles = 1;
-#endif
-
 /// Pass 1 of general_law_block() on the contacts \f$j \in [b, e)\f$ (\f$e - b \le 256\f$): \p mark[j - b] is 1
 /// for a virgin elastic contact, 2 for eq. (15) in its series, 0 otherwise; returns the OR of the marks.
 /// Out of line: inlined into the block loop, g++ 12 no longer vectorises it (it threads the branches).
@@ -233,8 +251,7 @@ inline constexpr std::size_t simd_doubles = 1;
 /// plastic label falls to unloading only below \f$h_0\f$, and \f$h_0 = h\f$ on the plastic branch); a contact
 /// that yielded stays on the plastic branch (\f$h \ge h_0 = h\f$) with the same \f$a_0\f$ (eq. (9) of the same
 /// \f$h\f$); one on eq. (15) or open has \f$(h_0, a_0)\f$ unchanged, so the same \f$s\f$; a virgin one stays virgin;
-/// and the yielded and opened bits are only ever set. general_law_block() relies on it for the last vector
-/// of a block.
+/// and the yielded and opened bits are only ever set. in_vectors() relies on it.
 template <bool Monitor, bool Adhesion, class S>
 [[gnu::noinline]] std::uint64_t general_law_lanes(const ContactLaw<S>& pp, const S* __restrict u, S* __restrict f,
                                                   S* __restrict kr, std::uint64_t* __restrict fl, S* __restrict H0,
@@ -316,10 +333,8 @@ template <bool Monitor, bool Adhesion, class S>
 /// 2. the marked ones, if any: the virgin elastic branch (eq. (3), detail::elastic_force()) and eq. (15)
 ///    where its bracket takes the series (unloading::force()), one contact at a time.
 ///
-/// A block whose length is not a multiple of the vector width (simd_doubles) takes pass 1 on its last
-/// vector's worth of contacts and then on the contacts that fill whole vectors, which overlap: since
-/// general_law_lanes() is idempotent the shared contacts get the same bits, and the block has no scalar
-/// remainder (at N = 100, 3 of 99 contacts; 1.05x on the paper bench, docs/PERFORMANCE.md).
+/// Pass 1 runs in whole vectors with no scalar remainder (in_vectors(): at N = 100, 3 of 99 contacts took
+/// the remainder; 1.05x on the paper bench, docs/PERFORMANCE.md).
 ///
 /// A block in which no contact has yielded or yields now (block_all_virgin()) takes elastic_lanes()
 /// instead, the virgin branch alone, and so does every block of the Hertz model with adhesion.
@@ -351,16 +366,7 @@ void general_law_block(const ContactLaw<S>& pp, ChainState<S>& st, std::size_t l
                                                             H.flags.data(), H.h0.data(), H.a0.data(), H.h_prev.data(),
                                                             from, to, mark + (from - b));
             };
-            // The last vector's worth [e - W, e), then the contacts that fill whole vectors, in place of the
-            // kernel's scalar remainder: the contacts both calls take are evaluated twice, which changes no
-            // bit (general_law_lanes() is idempotent, above). The short call first: its latency then overlaps
-            // the long one (1.05x against 1.03x the other way round, 9 interleaved rounds).
-            constexpr std::size_t W = simd_doubles;
-            const std::size_t full = e - (e - b) % W;
-            std::uint64_t any = full != e && e - b >= W ? lanes(e - W, e) : 0;
-            any |= lanes(b, full);
-            if (full != e && e - b < W) any |= lanes(full, e);
-            if (any == 0) continue;
+            if (in_vectors(b, e, lanes) == 0) continue;
             for (std::size_t j = b; j < e; ++j) {
                 if (mark[j - b] == 0) continue;
                 const S h = H.h_prev[j];

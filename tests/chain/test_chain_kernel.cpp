@@ -671,8 +671,8 @@ std::string second_pass_against_first(const ContactLaw<double>& law, const Chain
 TEST_CASE("general_law_lanes is idempotent: a second pass at the same overlaps writes the bits of the first",
           "[property]")
 {
-    // general_law_block() relies on it: it evaluates the last vector of a block that vectors do not
-    // fill as a second, overlapping call (src/shockchain/chain.hpp).
+    // in_vectors() relies on it: a block that vectors do not fill takes its last vector as a second,
+    // overlapping call (src/shockchain/chain.hpp).
     std::uint64_t seed = 20110599;
     for (const NamedLaw<double>& nl : general_laws<double>()) {
         if (nl.law.p.model != ContactModel::elastoplastic) continue;  // the kernel's model
