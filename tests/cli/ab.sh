@@ -28,6 +28,11 @@ err=$("$ab" 0 "$args" "$bin" "$bin" 2>&1)
 rc=$?
 [ "$rc" -eq 2 ] || fail "ROUNDS = 0: exit $rc, expected 2"
 grep -q "ROUNDS = '0'" <<< "$err" || fail "ROUNDS = 0 not named: $err"
+for bad in 00 x 1.5; do
+  "$ab" "$bad" "$args" "$bin" "$bin" > /dev/null 2>&1
+  rc=$?
+  [ "$rc" -eq 2 ] || fail "ROUNDS = $bad: exit $rc, expected 2"
+done
 
 [ "$fails" -eq 0 ] && echo "ab.sh: all checks passed"
 [ "$fails" -eq 0 ]

@@ -15,7 +15,8 @@ if [ $# -lt 3 ]; then
 fi
 rounds=$1 args=$2
 shift 2
-case $rounds in '' | *[!0-9]* | 0) echo "ab.sh: ROUNDS = '$rounds': valid range integer >= 1" >&2; exit 2 ;; esac
+case $rounds in '' | *[!0-9]*) rounds_ok=0 ;; *) rounds_ok=$((10#$rounds >= 1)) ;; esac
+[ "$rounds_ok" -eq 1 ] || { echo "ab.sh: ROUNDS = '$rounds': valid range integer >= 1" >&2; exit 2; }
 pin=()
 command -v taskset > /dev/null && pin=(taskset -c "${AB_CPU:-1}")
 out=$(mktemp)
