@@ -13,14 +13,16 @@ option(SHOCKCHAIN_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 option(SHOCKCHAIN_TESTS "Build the tests" ON)
 option(SHOCKCHAIN_FUZZ "Build the libFuzzer targets (clang; implies ASan + UBSan)" OFF)
 option(SHOCKCHAIN_BENCHMARKS "Build the Google Benchmark targets (libbenchmark-dev)" OFF)
-option(SHOCKCHAIN_FAST_F128 "float128 add, subtract, multiply, compare by src/shockchain/f128_arith.cpp (same bits as libgcc; needs a linker with --wrap)" ON)
+option(SHOCKCHAIN_FAST_F128 "Fast backend, whole binary: float128 add, subtract, multiply, compare by src/shockchain/fast/f128_arith.cpp (the same bits as libgcc's; the linker's --wrap)" OFF)
 option(SHOCKCHAIN_NATIVE "Compile for this machine's CPU (-march=native; not with the sanitizers or fuzzing)" ON)
 
 # No floating-point contraction anywhere: an a*b+c stays two rounded operations whatever the target ISA,
 # so a -march=native build gives the bits of a portable one (docs/PERFORMANCE.md: checked by checksum).
 # -fno-math-errno: no code reads errno after a math call; without it sqrt keeps a scalar errno branch
 # and the Hertz loop cannot vectorise. sqrt is correctly rounded either way (IEEE 754), so no bit changes.
-add_compile_options(-ffp-contract=off -fno-math-errno)
+# -fopenmp-simd: `omp simd` pragmas only (vector loops whose order does not change the result, see
+# max_of() in src/shockchain/observers.hpp); no OpenMP runtime, no threads.
+add_compile_options(-ffp-contract=off -fno-math-errno -fopenmp-simd)
 set(_shockchain_isa_flags "")
 if(SHOCKCHAIN_NATIVE AND NOT SHOCKCHAIN_SANITIZE AND NOT SHOCKCHAIN_FUZZ)
   add_compile_options(-march=native)
@@ -91,12 +93,12 @@ endif()
 target_include_directories(shockchain_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(shockchain_core INTERFACE Boost::headers Eigen3::Eigen quadmath)
 
-# float128 arithmetic: the linker sends the compilers' calls of libgcc's soft-float routines to ours
-# (src/shockchain/f128_arith.cpp: the same results bit for bit, faster on normal operands: multiplication
-# about 2x, addition 1.1x, the float128 paper bench 1.18x; docs/PERFORMANCE.md).
-# Every target that uses the solver cores gets it, so all float128 runs and tests share the same code.
+# Fast backend, off by default because it changes the whole binary: the linker sends the compilers' calls
+# of libgcc's binary128 soft-float routines to src/shockchain/fast/f128_arith.cpp (the same results bit for
+# bit, tests/fast/test_f128_arith.cpp; docs/PERFORMANCE.md). Every target that uses the solver cores then
+# gets it, so all float128 runs and tests share the same code.
 if(SHOCKCHAIN_FAST_F128)
-  add_library(shockchain_f128 STATIC src/shockchain/f128_arith.cpp)
+  add_library(shockchain_f128 STATIC src/shockchain/fast/f128_arith.cpp)
   target_include_directories(shockchain_f128 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_link_libraries(shockchain_f128 PRIVATE shockchain_warnings)
   set(_wrapped __addtf3 __subtf3 __multf3 __eqtf2 __netf2 __lttf2 __letf2 __gttf2 __getf2)
@@ -107,11 +109,16 @@ if(SHOCKCHAIN_FAST_F128)
   target_compile_definitions(shockchain_core INTERFACE SHOCKCHAIN_FAST_F128)  # for the tests and benchmarks
 endif()
 
-# Compiled support: scene files, I/O, the chain runner.
+# Compiled support: scene files, I/O, and the run driver compiled once per scalar type (explicit
+# instantiation, one translation unit each, `extern template` in simulate.hpp).
 add_library(shockchain_lib STATIC
   src/shockchain/scene.cpp
   src/shockchain/io.cpp
-  src/shockchain/history_csv.cpp)
+  src/shockchain/history_csv.cpp
+  src/shockchain/instantiate_double.cpp
+  src/shockchain/instantiate_long_double.cpp
+  src/shockchain/instantiate_float128.cpp
+  src/shockchain/instantiate_mp50.cpp)
 target_link_libraries(shockchain_lib PUBLIC shockchain_core tomlplusplus::tomlplusplus PRIVATE shockchain_warnings)
 
 add_executable(shockchain

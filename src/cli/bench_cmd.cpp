@@ -1,7 +1,6 @@
 /// \file
-/// `shockchain bench`: throughput of the run loop without output I/O or diagnostics. `--loop advance`
-/// (default) times advance(), `--loop step` verlet_step() per step, the kernel of `shockchain run`; both
-/// evaluate the same contact kernels in the same order and end in the same bits (`checksum_m`).
+/// `shockchain bench`: throughput of the run loop, simulate() with the observers and frames of
+/// `shockchain run` but no output files, with the backend of `--backend`.
 #include "cli/commands.hpp"
 
 #include "shockchain/simulate.hpp"
@@ -44,47 +43,45 @@ Scene bench_scene(const BenchArgs& a)
 
 template <class S> int bench(const BenchArgs& a, const Scene& sc)
 {
-    const RunSetup<S> r = make_setup<S>(sc);
-    // Every repetition starts from the initial state and runs the same steps: the same final state.
-    // The state is rebuilt, not copied, so that the peak memory is that of one state.
+    RunSetup<S> r = make_setup<S>(sc);
+    r.steps = a.steps;
+    r.end_time = r.model.dt * S(a.steps);
+    const BackendKind backend = parse_backend(a.backend);
+    // Every repetition is a whole simulate() from the initial state, as `shockchain run` calls it, without
+    // the CSV files: the same steps, observers and frames, so the same final state (the checksum).
     std::vector<double> walls;
-    ChainState<S> st;
-    for (int rep = 0; rep < a.repeat; ++rep) {
-        st = ChainState<S>{};
-        st = initial_state(r.model, r.v0, r.v_first);
-        const auto t0 = std::chrono::steady_clock::now();
-        if (a.loop == "advance") advance(r.model, st, a.steps);
-        else for (long long k = 0; k < a.steps; ++k) verlet_step<false>(r.model, st, [](const ChainState<S>&) {});
-        const auto t1 = std::chrono::steady_clock::now();
-        walls.push_back(std::chrono::duration<double>(t1 - t0).count());
-    }
+    S checksum = S(0);
+    const FrameSink<S> last_frame = [&](const ChainModel<S>&, const ChainState<S>& st, const Ledger<S>&, int, double) {
+        if (st.step != r.steps) return;
+        checksum = st.uH;
+        for (const S& u : st.u) checksum += u;
+    };
+    for (int rep = 0; rep < a.repeat; ++rep) walls.push_back(simulate(backend, r, last_frame, nullptr, nullptr).wall_time_s);
     std::vector<double> sorted = walls;
     std::sort(sorted.begin(), sorted.end());
     const std::size_t m = sorted.size();
     const double wall = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
-    S checksum = st.uH;
-    for (const S& u : st.u) checksum += u;
-    if (!is_finite(checksum)) throw NumericalError("bench: the state became non-finite (time step too large?)");
     const int contacts = r.model.n - 1 + (r.model.hammer ? 1 : 0) + (r.model.wall ? 1 : 0);
     const double ps = static_cast<double>(r.model.n) * static_cast<double>(a.steps) / wall;
     const double cs = static_cast<double>(contacts) * static_cast<double>(a.steps) / wall;
+    const bool hertz_loop = backend == BackendKind::fast && fast::hertz_loop(r.model);
     if (a.json) {
         std::string runs, sets;
         for (const double w : walls) runs += (runs.empty() ? "" : ", ") + fmt(w, 6);
         for (const std::string& kv : a.sets) sets += (sets.empty() ? "\"" : ", \"") + json_escape(kv) + "\"";
         std::printf("{\"case\": \"%s\", \"n\": %lld, \"steps\": %lld, \"dt_s\": %.17g, \"precision\": \"%s\", "
-                    "\"sets\": [%s], \"loop\": \"%s\", \"repeat\": %d, \"wall_s\": %.9g, \"wall_s_runs\": [%s], "
+                    "\"sets\": [%s], \"backend\": \"%s\", \"repeat\": %d, \"wall_s\": %.9g, \"wall_s_runs\": [%s], "
                     "\"particle_steps_per_s\": %.6g, \"contact_steps_per_s\": %.6g, "
                     "\"hertz_fast_path\": %s, \"checksum_m\": %.17g, \"checksum_full_m\": \"%s\"}\n",
                     a.bench_case.c_str(), static_cast<long long>(r.model.n), a.steps, to_double(r.model.dt),
-                    std::string(precision_name<S>()).c_str(), sets.c_str(), a.loop.c_str(), a.repeat, wall, runs.c_str(), ps, cs,
-                    hertz_fast_path(r.model) ? "true" : "false", to_double(checksum),
+                    std::string(precision_name<S>()).c_str(), sets.c_str(), a.backend.c_str(), a.repeat, wall,
+                    runs.c_str(), ps, cs, hertz_loop ? "true" : "false", to_double(checksum),
                     fmt(checksum, roundtrip_digits<S>()).c_str());
     } else {
-        std::printf("%s n=%d steps=%lld dt=%.4g s %s, loop %s: %.4g s wall (median of %d), %.4g particle-steps/s, "
+        std::printf("%s n=%d steps=%lld dt=%.4g s %s, backend %s: %.4g s wall (median of %d), %.4g particle-steps/s, "
                     "%.4g contact-steps/s\n",
                     a.bench_case.c_str(), r.model.n, a.steps, to_double(r.model.dt),
-                    std::string(precision_name<S>()).c_str(), a.loop.c_str(), wall, a.repeat, ps, cs);
+                    std::string(precision_name<S>()).c_str(), a.backend.c_str(), wall, a.repeat, ps, cs);
     }
     return exit_ok;
 }
@@ -95,8 +92,7 @@ int bench_command(const BenchArgs& a)
     if (a.n < 2) throw UsageError("--n " + std::to_string(a.n) + ": valid range integer >= 2");
     if (a.steps < 1) throw UsageError("--steps " + std::to_string(a.steps) + ": valid range integer >= 1");
     if (a.repeat < 1) throw UsageError("--repeat " + std::to_string(a.repeat) + ": valid range integer >= 1");
-    if (a.loop != "advance" && a.loop != "step")
-        throw UsageError("--loop " + a.loop + ": valid values are advance, step");
+    parse_backend(a.backend);
     const Scene sc = bench_scene(a);
     return with_precision(a.precision, [&](auto tag) { return bench<typename decltype(tag)::type>(a, sc); });
 }

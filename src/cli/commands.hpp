@@ -38,6 +38,7 @@ struct RunArgs {
     std::vector<std::string> sets;
     bool quiet = false;
     bool force = false;
+    std::string backend = "reference";  // reference | fast
 };
 int run_command(const RunArgs& a);
 
@@ -51,7 +52,7 @@ struct BenchArgs {
     std::string precision = "double";
     bool json = false;
     int repeat = 3;                  // timed repetitions from the initial state; the median is reported
-    std::string loop = "advance";    // advance (fused, time-skewed) | step (verlet_step per step)
+    std::string backend = "reference";  // reference | fast: the backend of the timed run loop
     std::vector<std::string> sets;   // scene overrides KEY=VALUE applied after the case's own
 };
 int bench_command(const BenchArgs& a);

@@ -45,6 +45,9 @@ int main(int argc, char** argv)
     run->add_option("--set", ra.sets, "override a scene key: dotted.key=value");
     run->add_flag("--quiet", ra.quiet, "no progress bar or summary on stderr");
     run->add_flag("--force", ra.force, "replace an existing output directory");
+    run->add_option("--backend", ra.backend,
+                    "reference | fast: the particle-contact loop (fast: the same bits, tests/fast/)")
+        ->capture_default_str();
 
     cli::AuditArgs aa;
     auto* audit = app.add_subcommand("audit", "replay another code's overlap/force CSV through our law; verdict");
@@ -66,9 +69,7 @@ int main(int argc, char** argv)
     bench->add_flag("--json", ba.json, "print a JSON object");
     bench->add_option("--repeat", ba.repeat, "timed repetitions, each from the initial state; wall_s is their median")
         ->capture_default_str();
-    bench->add_option("--loop", ba.loop,
-                      "advance (advance(): fused kicks, time-skewed tiles) | step (verlet_step() per step); "
-                      "both give the same bits")
+    bench->add_option("--backend", ba.backend, "reference | fast: the particle-contact loop of the timed run")
         ->capture_default_str();
     bench->add_option("--set", ba.sets, "override a scene key of the case, KEY=VALUE (repeatable; see `shockchain keys`)");
 

@@ -94,6 +94,7 @@ std::string summary_json(const RunSummary& r, const std::string& precision)
     };
     kv("shockchain_version", std::string("\"") + version + "\"");
     kv("precision", "\"" + precision + "\"");
+    o << "  \"backend\": \"" << r.backend << "\",\n";
     kv("time_step_s", num(r.time_step_s));
     kv("time_step_rule", r.dt_explicit ? "\"explicit time.dt_s\"" : "\"eq. (19): f_t sqrt(m/k), k of eq. (10)\"");
     kv("time_step_eq19_s", num(r.dt_eq19_s));
@@ -148,14 +149,14 @@ std::string manifest_json(const Scene& sc, const RunArgs& a)
     std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
     o << "{\n  \"shockchain_version\": \"" << version << "\",\n  \"compiler\": \"" << __VERSION__
       << "\",\n  \"date\": \"" << date << "\",\n  \"scene_file\": \"" << json_escape(a.scene) << "\",\n  \"precision\": \""
-      << a.precision << "\",\n  \"overrides\": [";
+      << a.precision << "\",\n  \"backend\": \"" << a.backend << "\",\n  \"overrides\": [";
     for (std::size_t i = 0; i < a.sets.size(); ++i) o << (i ? ", " : "") << '"' << json_escape(a.sets[i]) << '"';
     o << "],\n  \"scene\": " << sc.to_json(2) << "\n}\n";
     return o.str();
 }
 
 /// Write the CSV series of one run into \p dir; returns the summary.
-template <class S> RunSummary run_into(const Scene& sc, const fs::path& dir, bool quiet)
+template <class S> RunSummary run_into(const Scene& sc, const fs::path& dir, bool quiet, BackendKind backend)
 {
     const RunSetup<S> setup = make_setup<S>(sc);
     const bool want_p = sc.boolean("output.particles"), want_c = sc.boolean("output.contacts");
@@ -195,12 +196,19 @@ template <class S> RunSummary run_into(const Scene& sc, const fs::path& dir, boo
                      static_cast<int>(frac * 100));
         std::fflush(stderr);
     };
-    RunSummary sum = simulate(setup, sink, &g_interrupted, progress);
+    RunSummary sum = simulate(backend, setup, sink, &g_interrupted, progress);
     if (tty) std::fprintf(stderr, "\r%*s\r", 50, "");
     series.close();
     if (parts) parts->close();
     if (conts) conts->close();
     return sum;
+}
+/// ".NAME.WHAT.PID": a hidden sibling of the output directory \p out for this process.
+std::string hidden_name(const fs::path& out, const char* what)
+{
+    std::string s(".");
+    s.append(out.filename().string()).append(".").append(what).append(".").append(std::to_string(::getpid()));
+    return s;
 }
 } // namespace
 
@@ -212,11 +220,12 @@ int run_command(const RunArgs& a)
     std::error_code ec;
     if (fs::exists(out, ec) && !a.force)
         throw IoError("output directory '" + out.string() + "' exists; pass --force to replace it");
-    with_precision(a.precision, [](auto) { return 0; });  // validate --precision before any work
+    with_precision(a.precision, [](auto) { return 0; });  // validate --precision and --backend before any work
+    const BackendKind backend = parse_backend(a.backend);
 
     const fs::path parent = out.has_parent_path() ? out.parent_path() : fs::path(".");
     fs::create_directories(parent, ec);
-    const fs::path tmp = parent / ("." + out.filename().string() + ".tmp." + std::to_string(::getpid()));
+    const fs::path tmp = parent / hidden_name(out, "tmp");
     // The handlers go in before the temporary directory exists, so no signal can leave it behind.
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
@@ -225,12 +234,12 @@ int run_command(const RunArgs& a)
     try {
         const RunSummary sum = with_precision(a.precision, [&](auto tag) {
             using S = typename decltype(tag)::type;
-            return run_into<S>(sc, tmp, a.quiet);
+            return run_into<S>(sc, tmp, a.quiet, backend);
         });
         atomic_write(tmp / "manifest.json", manifest_json(sc, a));
         atomic_write(tmp / "summary.json", summary_json(sum, a.precision));
         if (fs::exists(out, ec)) {
-            const fs::path old = parent / ("." + out.filename().string() + ".old." + std::to_string(::getpid()));
+            const fs::path old = parent / hidden_name(out, "old");
             fs::rename(out, old);
             fs::rename(tmp, out);
             fs::remove_all(old, ec);

@@ -65,3 +65,26 @@ template <class S> bool is_finite(const S& x)
 }
 
 } // namespace shockchain
+
+/// glibc's binary128 square root (libm, GLIBC_2.26): correctly rounded, as IEEE 754 requires of sqrt.
+/// Declared here because glibc's <math.h> declares it only for compilers it knows to have _Float128.
+extern "C" __float128 sqrtf128(__float128) noexcept;
+
+namespace shockchain {
+
+/// \f$\sqrt{x}\f$ correctly rounded to nearest, for every scalar: `std::sqrt` for double and long double,
+/// glibc's `sqrtf128` for float128 and Boost's `sqrt` for mp50 (both correctly rounded). Not Boost's
+/// float128 `sqrt`: it calls libquadmath's `sqrtq`, which misrounds about a quarter of random arguments,
+/// by up to 0.75 ulp (verification/precision/atan2_sweep.cpp counts them). tests/test_scalar.cpp holds
+/// this function to correct rounding against a 100-digit reference for each scalar.
+template <class S> S sqrt_rn(const S& x)
+{
+    if constexpr (std::is_same_v<S, float128>) {
+        return float128(::sqrtf128(static_cast<__float128>(x)));
+    } else {
+        using std::sqrt;
+        return sqrt(x);
+    }
+}
+
+} // namespace shockchain

@@ -3,7 +3,12 @@
 /// From a Scene to materials and contact laws, in the scalar type of the run.
 
 #include "shockchain/pairs.hpp"
+#include "shockchain/errors.hpp"
 #include "shockchain/scene.hpp"
+
+#include <initializer_list>
+#include <string>
+#include <utility>
 
 namespace shockchain {
 
@@ -19,11 +24,39 @@ template <class S> Material<S> steel_material(const Scene& sc)
             sc.real<S>("steel.density_kg_per_m3"), std::numeric_limits<S>::infinity()};
 }
 
+/// The enumerator named \p value among \p choices, for the text key \p key; InputError naming the key,
+/// the value and the valid values otherwise (the scene schema checks them first; this keeps a code path
+/// that bypasses it from falling back silently).
+template <class E>
+E parse_choice(const std::string& key, const std::string& value, std::initializer_list<std::pair<const char*, E>> choices)
+{
+    std::string valid;
+    for (const auto& [name, e] : choices) {
+        if (value == name) return e;
+        valid += (valid.empty() ? "" : ", ") + std::string(name);
+    }
+    throw InputError("scene key '" + key + "' = '" + value + "': valid values are " + valid);
+}
+
+/// Scene key `contact.model`.
 inline ContactModel parse_model(const std::string& s)
 {
-    if (s == "hertz") return ContactModel::hertz;
-    if (s == "plastic_linear") return ContactModel::plastic_linear;
-    return ContactModel::elastoplastic;
+    return parse_choice<ContactModel>("contact.model", s,
+                                      {{"elastoplastic", ContactModel::elastoplastic},
+                                       {"hertz", ContactModel::hertz},
+                                       {"plastic_linear", ContactModel::plastic_linear}});
+}
+/// Scene key `contact.yield_rule` (docs/ambiguities.md A1).
+inline YieldRule parse_yield_rule(const std::string& s)
+{
+    return parse_choice<YieldRule>("contact.yield_rule", s,
+                                   {{"repulsive_force", YieldRule::repulsive_force}, {"net_force", YieldRule::net_force}});
+}
+/// Scene key `contact.adhesion_radius` (docs/ambiguities.md A2).
+inline AdhesionRadius parse_adhesion_radius(const std::string& s)
+{
+    return parse_choice<AdhesionRadius>("contact.adhesion_radius", s,
+                                        {{"branch", AdhesionRadius::branch}, {"plastic", AdhesionRadius::plastic}});
 }
 
 template <class S> LawOptions<S> law_options(const Scene& sc)
@@ -34,8 +67,8 @@ template <class S> LawOptions<S> law_options(const Scene& sc)
     o.w = sc.real<S>("adhesion.work_J_per_m2");
     o.adhesion = sc.boolean("adhesion.enabled");
     o.model = parse_model(sc.text("contact.model"));
-    o.yield_rule = sc.text("contact.yield_rule") == "net_force" ? YieldRule::net_force : YieldRule::repulsive_force;
-    o.adhesion_radius = sc.text("contact.adhesion_radius") == "plastic" ? AdhesionRadius::plastic : AdhesionRadius::branch;
+    o.yield_rule = parse_yield_rule(sc.text("contact.yield_rule"));
+    o.adhesion_radius = parse_adhesion_radius(sc.text("contact.adhesion_radius"));
     o.tool = {sc.boolean("tool.flat"), sc.boolean("tool.unlike_modulus"), sc.boolean("tool.adhesion")};
     o.wall = {sc.boolean("wall.flat"), sc.boolean("wall.unlike_modulus"), sc.boolean("wall.adhesion")};
     return o;

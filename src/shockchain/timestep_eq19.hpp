@@ -3,7 +3,7 @@
 /// The time step of eq. (19) of \cite shoaib2011 and the stability limit of the central-difference
 /// scheme for the current contact stiffnesses.
 
-#include "shockchain/scalar_math.hpp"
+#include "shockchain/scalar.hpp"
 
 namespace shockchain {
 

@@ -3,7 +3,7 @@
 /// The adhesion traction of Mesarovic & Johnson (2000), the second term of eq. (15) of \cite shoaib2011,
 /// and its use on the loading branches (the paper's remark after eq. (16) and in section 3).
 
-#include "shockchain/scalar_math.hpp"
+#include "shockchain/scalar.hpp"
 
 namespace shockchain::adhesion {
 

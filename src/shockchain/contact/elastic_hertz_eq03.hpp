@@ -2,7 +2,7 @@
 /// \file
 /// Hertz elastic loading, unloading and reloading of a virgin contact, eq. (3) of \cite shoaib2011.
 
-#include "shockchain/scalar_math.hpp"
+#include "shockchain/scalar.hpp"
 
 namespace shockchain::hertz {
 

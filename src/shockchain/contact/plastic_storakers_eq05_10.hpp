@@ -2,7 +2,7 @@
 /// \file
 /// Storåkers plastic loading, eqs. (4)-(10) of \cite shoaib2011 (Storåkers, Biwa & Larsson 1997).
 
-#include "shockchain/scalar_math.hpp"
+#include "shockchain/scalar.hpp"
 
 namespace shockchain::storakers {
 

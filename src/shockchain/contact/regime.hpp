@@ -14,7 +14,7 @@
 #include "shockchain/contact/plastic_storakers_eq05_10.hpp"
 #include "shockchain/contact/unloading_mesarovic_johnson_eq11_16.hpp"
 #include "shockchain/material.hpp"
-#include "shockchain/scalar_math.hpp"
+#include "shockchain/scalar.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -126,92 +126,86 @@ template <class S> S f0(const ContactLaw<S>& law, const ContactHistory<S>& c)
 }
 
 namespace detail {
-/// Eq. (3) in the factorised form \f$c\,h\sqrt{h}\f$ shared with the Hertz-only chain kernel (the
-/// reference form is hertz::force(); the two differ by rounding only, tested).
-template <class S> S hertz_force_c(const S& c, const S& h)
-{
-    return c * h * sqrt_rn(h);
-}
+/// Eq. (3) as \f$F_e = c\,h\sqrt{h}\f$ with \f$c = \tfrac43 E^*\sqrt{R_0}\f$ formed once (ContactLaw::hertz_c);
+/// hertz::force() is the same expression unfactorised, equal to rounding (tests/contact/test_regime.cpp).
+template <class S> S hertz_force_c(const S& c, const S& h) { return c * h * sqrt_rn(h); }
+/// Eq. (3) (+ the adhesion term of eq. (15) with the elastic-branch radius, docs/ambiguities.md A2).
 template <class S> S elastic_force(const ContactLaw<S>& law, const S& h)
 {
     S F = hertz_force_c(law.hertz_c, h);
     if (law.p.adhesion) F += adhesion::force(law.A, hertz::contact_radius(law.beta_el_R0, h));
     return F;
 }
+/// Eq. (8) (+ the adhesion term of eq. (15) at contact radius \p a).
 template <class S> S plastic_force(const ContactLaw<S>& law, const S& h, const S& a)
 {
     S F = law.k * h;  // eq. (8)
     if (law.p.adhesion) F += adhesion::force(law.A, a);
     return F;
 }
+
 } // namespace detail
 
-/// Evaluate the elastoplastic law at overlap \p h and advance the history: the one transition switch.
-/// - virgin: \f$h \le 0\f$ separated; \f$h < h_y\f$ Hertz eq. (3) (+ adhesion); else yield.
-/// - yielded, \f$h \ge h_0\f$: plastic eq. (8) (+ adhesion) with the new \f$h_0 = h\f$, \f$a_0\f$ from eq. (9).
-/// - yielded, \f$h_{open} < h < h_0\f$: eq. (15), \f$a\f$ from eqs. (13)-(14); the contact is unloading or
-///   reloading as \f$h\f$ falls or rises; reloading past \f$h_0\f$ reactivates plasticity.
-/// - yielded, \f$h \le h_{open}\f$: open, no force; re-contact keeps \f$(h_0, a_0)\f$ (docs/ambiguities.md A4).
+/// Evaluate the composed law at overlap \p h and advance the history: the one transition switch, one
+/// branch per regime, in the order of section 3 of \cite shoaib2011:
+/// 1. ContactModel::hertz: eq. (3) (+ adhesion), reversible; ContactModel::plastic_linear: eq. (8) as a
+///    reversible spring.
+/// 2. virgin contact: \f$h \le 0\f$ separated; \f$0 < h < h_y\f$ Hertz eq. (3) (+ adhesion, eq. (15)'s second term).
+/// 3. yielding now, or yielded with \f$h \ge h_0\f$: Storåkers eq. (8) (+ adhesion) with the new
+///    \f$h_0 = h\f$ and \f$a_0\f$ from eq. (9).
+/// 4. yielded, \f$h < h_0\f$: \f$s = (h_0 - h)/\delta\f$, \f$\delta = 2p_0a_0/E^*\f$ (eqs. (13)-(14));
+///    \f$s \ge 1\f$: open (\f$a = 0\f$), no force, \f$(h_0, a_0)\f$ kept for re-contact (docs/ambiguities.md A4);
+///    else eq. (15) with \f$a = a_0\sqrt{1-s^2}\f$, labelled unloading or reloading as \f$h\f$ falls or rises.
+///
 /// \param law constants of the contact type \param c history of this contact, advanced in place
 /// \param h current overlap [m], compression positive
 /// \param k_rep with \p WithStiffness, receives the repulsive tangent stiffness of the branch
 ///        for the stability monitor: \f$2E^*a\f$ on the elastic and unloading branches; on the plastic
 ///        branch the unloading stiffness \f$2E^*a_0\f$ it may switch to on the next step (\f$> k\f$); 0 open.
 /// \return the normal force [N], compression positive.
-///
-/// One branch per regime. The chain kernel for double, detail::general_law_lanes() in
-/// src/shockchain/chain.hpp, evaluates the same operations for a block of contacts with selects in
-/// place of these branches, and is held bitwise to update() (tests/chain/test_chain_kernel.cpp).
-/// Comparisons go through lt()/gt()/ge()/positive() (the raw __float128 for float128) and square roots
-/// through sqrt_rn() (the same correctly rounded value): identical results, fewer classifications.
-/// Without adhesion the unloading branch takes unloading::force_repulsive(), so that such a scene
-/// evaluates no adhesion term (with \f$A = 0\f$ that term is \f$-0\f$, and adding it would change no bit).
 template <bool WithStiffness = false, class S>
 S update(const ContactLaw<S>& law, ContactHistory<S>& c, const S& h, S* k_rep = nullptr)
 {
-    S F;
-    const bool loaded = positive(h);
-    const bool virgin = law.p.model == ContactModel::hertz ||
-                        (law.p.model == ContactModel::elastoplastic && !c.yielded && (le(h, S(0)) || lt(h, law.h_y)));
-    if (virgin) {  // eq. (3) (+ adhesion); h <= 0 also when h_y = 0 (net-force rule)
-        c.regime = loaded ? Regime::elastic : Regime::separated;
-        F = loaded ? detail::elastic_force(law, h) : S(0);
-        if constexpr (WithStiffness) *k_rep = loaded ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
-    } else if (law.p.model == ContactModel::plastic_linear) {  // eq. (8) as a reversible spring
+    S F = S(0), k = S(0);
+    const bool loaded = h > S(0);
+    if (law.p.model == ContactModel::plastic_linear) {  // eq. (8) as a reversible spring
         c.regime = loaded ? Regime::plastic : Regime::separated;
-        F = loaded ? detail::plastic_force(law, h, storakers::contact_radius(law.p.c2, law.p.R0, h)) : S(0);
-        if constexpr (WithStiffness) *k_rep = loaded ? law.k : S(0);
-    } else if (!c.yielded || ge(h, c.h0)) {  // yielding now, or at or beyond h0: eq. (8), a0 by eq. (9)
+        if (loaded) {
+            F = detail::plastic_force(law, h, storakers::contact_radius(law.p.c2, law.p.R0, h));
+            k = law.k;
+        }
+    } else if (law.p.model == ContactModel::hertz || (!c.yielded && (h <= S(0) || h < law.h_y))) {
+        // Eq. (3), reversible: the Hertz model, or a virgin contact below h_y (h <= 0 too when h_y = 0).
+        c.regime = loaded ? Regime::elastic : Regime::separated;
+        if (loaded) {
+            F = detail::elastic_force(law, h);
+            k = hertz::stiffness(law.p.E_star, law.p.R0, h);
+        }
+    } else if (!c.yielded || h >= c.h0) {  // plastic loading: eq. (8), a0 by eq. (9)
         c.yielded = true;
         c.h0 = h;
         c.a0 = sqrt_rn(law.two_c2_R0 * h);
         c.regime = Regime::plastic;
         F = detail::plastic_force(law, h, c.a0);
-        if constexpr (WithStiffness) *k_rep = unloading::stiffness_repulsive(law.p.E_star, c.a0);
-    } else {  // eq. (15) below h0: s = (h0 - h)/delta, x = a/a0 by eqs. (13)-(14)
-        // The closed form of the bracket first, with no branch (it does not wait for the tests below,
-        // which rarely fail; testing first took 1.07x the time in the rows law/double/2 of bench_kernels).
+        k = unloading::stiffness_repulsive(law.p.E_star, c.a0);
+    } else {  // below h0: eqs. (13)-(15)
         const S s = (c.h0 - h) / (law.delta_per_a0 * c.a0);
-        const S x = unloading::x_of_s(s);  // NaN for s > 1, where the contact has opened (below)
-        F = law.p.adhesion ? unloading::force_closed(law.p.p0, c.a0, law.A, x, s)
-                           : unloading::force_repulsive_closed(law.p.p0, c.a0, x, s);
-        if constexpr (WithStiffness) *k_rep = unloading::stiffness_repulsive(law.p.E_star, c.a0 * x);
-        // Labelled by the direction of h; a contact that was plastic or open and has not moved is
-        // unloading or reloading respectively.
-        if (lt(h, c.h_prev)) c.regime = Regime::unloading;
-        else if (gt(h, c.h_prev) || c.regime == Regime::open) c.regime = Regime::reloading;
-        else if (c.regime == Regime::plastic) c.regime = Regime::unloading;
-        if (ge(s, S(1))) {  // a = 0: the contact has opened
+        if (s >= S(1)) {  // a = 0: the contact has opened
             c.regime = Regime::open;
             c.opened = true;
-            F = S(0);
-            if constexpr (WithStiffness) *k_rep = S(0);
-        } else if (!unloading::closed_form(x)) {  // the series of the bracket
-            F = law.p.adhesion ? unloading::force(law.p.p0, c.a0, law.A, x, s)
-                               : unloading::force_repulsive(law.p.p0, c.a0, x, s);
+        } else {
+            const S x = unloading::x_of_s(s);
+            F = unloading::force(law.p.p0, c.a0, law.A, x, s);
+            k = unloading::stiffness_repulsive(law.p.E_star, c.a0 * x);
+            // Labelled by the direction of h; a contact that was plastic or open and has not moved is
+            // unloading or reloading respectively.
+            if (h < c.h_prev) c.regime = Regime::unloading;
+            else if (h > c.h_prev || c.regime == Regime::open) c.regime = Regime::reloading;
+            else if (c.regime == Regime::plastic) c.regime = Regime::unloading;
         }
     }
     c.h_prev = h;
+    if constexpr (WithStiffness) *k_rep = k;
     return F;
 }
 

@@ -5,8 +5,7 @@
 /// loading, \f$(h_0, a_0)\f$, and is reversible: reloading follows it back up to \f$h_0\f$.
 
 #include "shockchain/contact/adhesion_mesarovic_johnson_eq15.hpp"
-#include "shockchain/contact/atan_unit.hpp"
-#include "shockchain/scalar_math.hpp"
+#include "shockchain/scalar.hpp"
 
 #include <boost/math/special_functions/beta.hpp>
 
@@ -43,7 +42,7 @@ template <class S> S s_of_h(const S& h0, const S& delta, const S& h)
 }
 
 /// \f$x = a/a_0\f$ in closed form from eqs. (13)-(14): \f$x = \sqrt{(1-s)(1+s)}\f$, \f$s = (h_0-h)/\delta\f$.
-template <class S> [[gnu::always_inline]] inline S x_of_s(const S& s)
+template <class S> S x_of_s(const S& s)
 {
     return sqrt_rn((S(1) - s) * (S(1) + s));
 }
@@ -55,59 +54,44 @@ template <class S> S contact_radius(const S& h0, const S& a0, const S& p0, const
     return a0 * x_of_s(s_of_h(h0, recoverable_indentation(p0, a0, E_star), h));
 }
 
-/// \f$\theta = \arcsin(a/a_0)\f$ from \f$x = a/a_0\f$ and \f$s = \sqrt{1-x^2}\f$, as \f$\operatorname{atan2}(x, s)\f$.
+/// \f$\theta = \arcsin(a/a_0)\f$ from \f$x = a/a_0\f$ and \f$s = \sqrt{1-x^2}\f$, as \f$\operatorname{atan2}(x, s)\f$
+/// (the library's: `std::atan2` for double and long double, Boost's for float128 and mp50).
 /// On the branch \f$s = (h_0-h)/\delta\f$ is the primary quantity and \f$x\f$ is rounded from it by
 /// x_of_s(). \f$\arcsin x\f$ would amplify that rounding by \f$x/s\f$ as \f$h \to h_0\f$ (a relative force
 /// error up to \f$\sqrt{\epsilon}\f$ at the start of unloading); atan2 is well conditioned in both arguments.
-/// For double it is atan_unit::atan2_unit(): branch-free and inline (within 0.91 ulp, like glibc's within
-/// 1 ulp), so that the chain kernel's loop over unloading contacts vectorises (docs/PERFORMANCE.md).
-/// For mp50 and float128 it is atan2_q1(), correctly rounded on its fast path (src/shockchain/limb_kernels.hpp):
-/// Boost's generic mp50 `atan2` took about half the time of an mp50 run and is off by up to 7 u, and
-/// libquadmath's `atan2q` took a quarter of a float128 run and is off by up to 2.38 u
-/// (tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp).
 /// Requires \f$x, s \ge 0\f$ (first quadrant), as on the branch.
-template <class S> [[gnu::always_inline]] inline S theta(const S& x, const S& s)
+template <class S> S theta(const S& x, const S& s)
 {
-    if constexpr (std::is_same_v<S, double>) {
-        return atan_unit::atan2_unit(x, s);
-    } else if constexpr (std::is_same_v<S, mp50> || std::is_same_v<S, float128>) {
-        return atan2_q1(x, s);
-    } else {
-        using std::atan2;
-        return atan2(x, s);
-    }
+    using std::atan2;
+    return atan2(x, s);
 }
 
 /// Whether g_bracket() takes its closed form at \p x (\f$x^2 \ge 1/16\f$) rather than its series.
 template <class S> bool closed_form(const S& x)
 {
     static const S sixteenth = S(1) / S(16);
-    return !lt(x * x, sixteenth);
+    return !(x * x < sixteenth);
 }
 
-/// The closed form of g_bracket(), \f$\theta(x, s) - x s\f$ (eq. (15)); accurate for \f$x^2 \ge 1/16\f$ (closed_form()).
-template <class S> [[gnu::always_inline]] inline S g_closed(const S& x, const S& s) { return theta(x, s) - x * s; }
-
 /// \f$g(x) = \arcsin x - x\sqrt{1-x^2}\f$, the bracket of eqs. (15)-(16), given \f$x\f$ and
-/// \f$s = \sqrt{1-x^2}\f$ (\f$\arcsin x\f$ as theta()). For small \f$x\f$ the difference cancels, so its series
+/// \f$s = \sqrt{1-x^2}\f$ (\f$\arcsin x\f$ as theta()). For \f$x^2 \ge 1/16\f$ the closed form
+/// \f$\theta(x, s) - xs\f$; for smaller \f$x\f$ the difference cancels, so its series
 /// \f$g = \sum_{n\ge0} \frac{2\,C_n}{2n+3} x^{2n+3}\f$, \f$C_n = \binom{2n}{n}4^{-n}\f$, is summed to the
 /// precision of \p S (from \f$g'(x) = 2x^2/\sqrt{1-x^2}\f$).
 template <class S> S g_bracket(const S& x, const S& s)
 {
     using std::abs;
-    if (!closed_form(x)) {
-        const S x2 = x * x;
-        S c = S(1), p = x2 * x, sum = S(0);
-        for (int n = 0; n < 400; ++n) {
-            const S term = S(2) * c * p / S(2 * n + 3);
-            sum += term;
-            if (le(abs(term), eps<S>() * sum)) break;
-            c *= S(2 * n + 1) / S(2 * n + 2);
-            p *= x2;
-        }
-        return sum;
+    if (closed_form(x)) return theta(x, s) - x * s;
+    const S x2 = x * x;
+    S c = S(1), p = x2 * x, sum = S(0);
+    for (int n = 0; n < 400; ++n) {
+        const S term = S(2) * c * p / S(2 * n + 3);
+        sum += term;
+        if (abs(term) <= eps<S>() * sum) break;
+        c *= S(2 * n + 1) / S(2 * n + 2);
+        p *= x2;
     }
-    return g_closed(x, s);
+    return sum;
 }
 
 /// Repulsive part of the unloading force, the first term of eq. (15):
@@ -118,21 +102,7 @@ template <class S> S force_repulsive(const S& p0, const S& a0, const S& x, const
     return S(2) * p0 * a0 * a0 * g_bracket(x, s);
 }
 
-/// force_repulsive(), the first term of eq. (15), where g_bracket() takes its closed form (closed_form(x)):
-/// the same operations with no branch, so that a loop over contacts vectorises (theta() is branch-free for
-/// double).
-template <class S> [[gnu::always_inline]] inline S force_repulsive_closed(const S& p0, const S& a0, const S& x, const S& s)
-{
-    return S(2) * p0 * a0 * a0 * g_closed(x, s);
-}
-
-/// force(), eq. (15), where g_bracket() takes its closed form: force_repulsive_closed() plus the adhesion term.
-template <class S> [[gnu::always_inline]] inline S force_closed(const S& p0, const S& a0, const S& A, const S& x, const S& s)
-{
-    return force_repulsive_closed(p0, a0, x, s) + adhesion::force(A, a0 * x);
-}
-
-/// Unloading force with adhesion, eq. (15):
+/// Unloading force with adhesion, eq. (15): the one entry point of eq. (15) of the composed law (update()).
 /// \f[ F_u = 2p_0a_0^2\left[\arcsin\frac{a}{a_0} - \frac{a}{a_0}\sqrt{1-\left(\frac{a}{a_0}\right)^2}\right]
 ///          - 2\sqrt{2\pi w E^*}\,a^{3/2} \f]
 /// \param p0 uniform contact pressure \f$3\sigma_y\f$ [Pa] \param a0 contact radius at the end of plastic loading [m]

@@ -12,7 +12,7 @@
 /// libgcc's on random operands of every exponent distance and on the edge cases of rounding;
 /// docs/PERFORMANCE.md, "Extended precision: where the time goes", has the measured effect.
 
-#include "shockchain/f128_arith.hpp"
+#include "shockchain/fast/f128_arith.hpp"
 
 #include <cstdint>
 
