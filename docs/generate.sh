@@ -10,13 +10,20 @@
 #   docs/tests-index.md        docs/tests_index.py: every test case in tests/, read from the sources
 # It also checks that every "**Default:** `key = value`" in docs/ambiguities.md is the schema's default.
 # A page is rewritten only when its content changes. The docs target runs this before Doxygen.
+# With --check it writes nothing: it fails, showing the difference, when a committed page differs from
+# what it would write now (the ctest test "docs: generated pages are current").
 #
-# Usage: docs/generate.sh [path/to/shockchain]   (default: build-docs/shockchain, else build/shockchain)
+# Usage: docs/generate.sh [--check] [path/to/shockchain]   (default: build-docs/shockchain, else build/shockchain)
 # Environment: PYTHON3 (default /usr/bin/python3, else python3 on PATH).
 set -euo pipefail
 
 docs="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(dirname "$docs")"
+check=0
+if [[ "${1:-}" == --check ]]; then
+  check=1
+  shift
+fi
 bin="${1:-}"
 if [[ -z "$bin" ]]; then
   for b in "$root/build-docs/shockchain" "$root/build/shockchain"; do
@@ -34,9 +41,16 @@ trap 'rm -rf "$tmp"' EXIT
 # `shockchain` as the program name in usage lines, wherever the binary lives.
 sc() { (exec -a shockchain "$bin" "$@"); }
 
-# install <generated file> <page>: replace the page only if it changed.
+# install <generated file> <page>: replace the page only if it changed (--check: report the difference).
+stale=0
 install_page() {
   if ! cmp -s "$1" "$docs/$2"; then
+    if [[ $check == 1 ]]; then
+      echo "generate.sh: docs/$2 differs from what docs/generate.sh writes now:" >&2
+      diff -u "$docs/$2" "$1" | head -40 >&2 || true
+      stale=1
+      return
+    fi
     cp "$1" "$docs/$2"
     chmod 644 "$docs/$2"
     echo "generate.sh: updated docs/$2"
@@ -166,4 +180,13 @@ while IFS=$'\t' read -r key value; do
     status=1
   fi
 done < <(grep -o '\*\*Default:\*\* `[a-z_.]* = [^`]*`' "$docs/ambiguities.md" | sed 's/^\*\*Default:\*\* `\([a-z_.]*\) = \([^`]*\)`$/\1\t\2/')
+# --- check: no committed generated page was made from an uncommitted tree -------------------------
+if [[ $check == 1 ]]; then
+  dirty=$(cd "$root" && grep -l -E '[0-9a-f]{7,}-dirty' docs/*.md docs/verification/*.md paper_figures/REPRODUCTION.md 2>/dev/null || true)
+  if [[ -n "$dirty" ]]; then
+    echo "generate.sh: generated at an uncommitted tree (a '-dirty' version stamp): $dirty" >&2
+    status=1
+  fi
+fi
+[[ $stale == 0 ]] || status=1
 exit $status

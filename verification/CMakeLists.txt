@@ -56,8 +56,9 @@ set_tests_properties(hertz_solitary_wave_speed_scales_as_force_to_one_sixth PROP
 add_executable(atan2_sweep EXCLUDE_FROM_ALL precision/atan2_sweep.cpp)
 target_link_libraries(atan2_sweep PRIVATE shockchain_core shockchain_warnings)
 
-# Dense accuracy sweep of the double atan2 of eq. (15), atan_unit::atan2_unit (about 1 min; by hand:
-# `ninja -C build atan_unit_sweep && build/verification/atan_unit_sweep`); tests/contact/test_atan_unit.cpp
-# is its short deterministic version.
-add_executable(atan_unit_sweep EXCLUDE_FROM_ALL precision/atan_unit_sweep.cpp)
-target_link_libraries(atan_unit_sweep PRIVATE shockchain_core shockchain_warnings)
+# The committed generated pages of docs/generate.sh are what it writes now, and no generated page carries
+# a '-dirty' version stamp (docs/generate.sh --check; about 15 paper-scene runs).
+add_test(NAME "docs: generated pages are current"
+         COMMAND ${CMAKE_COMMAND} -E env PYTHON3=/usr/bin/python3
+                 bash ${PROJECT_SOURCE_DIR}/docs/generate.sh --check $<TARGET_FILE:shockchain>)
+set_tests_properties("docs: generated pages are current" PROPERTIES LABELS "docs" TIMEOUT 600)

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Throughput of the 100-sphere Hertz chain, 1e5 steps at dt = 2.3 ns: LAMMPS, LIGGGHTS and Yade (each peer's
-# own run-loop time, no output) against `shockchain bench --case hertz-chain` (its timed advance() loop),
+# own run-loop time, no output) against `shockchain bench --case hertz-chain --backend fast` (the run loop of `shockchain run`),
 # interleaved (each repetition: LAMMPS, LIGGGHTS, Yade, shockchain), each pinned to core 1 when taskset can;
 # prints shockchain's median throughput ratio to each peer and writes docs/verification/peers_bench.md
 # (a generated fragment).
@@ -50,7 +50,7 @@ peer_time() {  # $1 = peer: its loop time [s] of the run just made
 }
 
 /usr/bin/python3 "$here/lammps_hertz_chain/chain_geometry.py" "$work/chain.data" $n > "$work/D.txt"
-sc_cmd="$sc bench --case hertz-chain --n $n --steps $steps --dt 2.3e-9 --json"
+sc_cmd="$sc bench --case hertz-chain --backend fast --n $n --steps $steps --dt 2.3e-9 --json"
 load0=$(cut -d' ' -f1-3 /proc/loadavg)
 for p in $peers; do : > "$work/$p.txt"; done
 : > "$work/shockchain.txt"
@@ -146,11 +146,11 @@ Case: 100 spheres, Hertz only, sphere 1 at 10 m/s, free ends, dt = 2.3e-9 s, $st
 \`docs/verification/cross_code_lammps.md\`). LAMMPS: its "Loop time of ..." for the \`run\` (no dump, thermo every
 10^4 steps; it includes neighbour-list checks, communication and the nve/sphere rotation update of a general
 3-D code).$notes
-shockchain: \`wall_s\` of \`shockchain bench\` (defaults \`--loop advance --repeat 3\`: the median of 3 timed
-repetitions from the initial state in one process), the timed \`advance()\` loop (src/shockchain/chain.hpp: the
-kernels of verlet_step, Hertz-only branch-free, with the closing and opening half kicks fused and time-skewed
-tiles; the state after it is bitwise that of verlet_step; see \`shockchain bench --help\`). Each peer time is
-one run.
+shockchain: \`wall_s\` of \`shockchain bench --backend fast\` (default \`--repeat 3\`: the median of 3 timed
+repetitions from the initial state in one process): the run loop of \`shockchain run\`, simulate() in
+src/shockchain/simulate.hpp, with every per-step observer (non-finite and stability guards, front tracker,
+energy identity, extremes) and the frames of output.interval_s = 1e-7 s, without writing the CSV files; the fast
+backend's branch-free Hertz loop gives the reference backend's bits. Each peer time is one run.
 
 | | repetitions | median particle-steps/s |
 |---|---|---|
@@ -163,7 +163,7 @@ Commands (each repetition, in this order; in a directory holding chain.data from
 
 \`\`\`
 $(for p in $peers; do echo "${pin:+$pin }$(peer_cmd "$p" rel)"; done)
-${pin:+$pin }$rel_sc bench --case hertz-chain --n $n --steps $steps --dt 2.3e-9 --json
+${pin:+$pin }$rel_sc bench --case hertz-chain --backend fast --n $n --steps $steps --dt 2.3e-9 --json
 \`\`\`
 EOF
 } > "$frag.tmp"

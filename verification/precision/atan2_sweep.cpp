@@ -1,7 +1,7 @@
 /// \file
 /// The measurement behind bounds::atan2_u (tests/support/bounds.hpp): the largest relative error of
-/// unloading::theta() (the library atan2 of long double; atan_unit::atan2_unit() for double, atan2_q1() for
-/// float128 and mp50) against atan2 at 100
+/// unloading::theta() (the library atan2 of each scalar: glibc's for double and long double, libquadmath's
+/// atan2q through Boost for float128, Boost's generic one for mp50) against atan2 at 100
 /// digits of the same inputs, over N random first-quadrant points from a fixed seed: two thirds on the
 /// unit circle (x = x_of_s(s), the unloading branch), one third arbitrary (x, s), each coordinate from two
 /// uniform doubles. Prints the worst error in u = eps/2 and its point, per type.
@@ -50,8 +50,8 @@ template <class S> void sweep(long n)
 
 /// The library `sqrt` of \p S and sqrt_rn() against sqrt at 100 digits over \p n random arguments in [1, 4)
 /// with full-precision significands: the worst error in ulp and how many are not correctly rounded
-/// (error above half an ulp). The finding behind sqrt_rn()'s float128 route: libquadmath's `sqrtq` is not
-/// correctly rounded.
+/// (error above half an ulp). The finding behind sqrt_rn()'s float128 route (glibc's sqrtf128, not Boost's
+/// float128 sqrt): libquadmath's `sqrtq` is not correctly rounded.
 template <class S> void sqrt_sweep(long n)
 {
     std::mt19937_64 gen(4);
