@@ -2,15 +2,15 @@
 /// IEEE binary128 addition, subtraction, multiplication and comparisons for the float128 runs: the
 /// routines g++ and clang call for `__float128` arithmetic (`__addtf3`, `__subtf3`, `__multf3`, and
 /// `__eqtf2` ... `__getf2`), replaced in our binaries through the linker's `--wrap` (CMakeLists.txt,
-/// option SHOCKCHAIN_FAST_F128). libgcc's soft-float routines take 14-22 ns each in a chain of dependent
-/// operations here (Google Benchmark rows f128/*); they also raise the IEEE exception flags, which no
-/// code of ours reads. These take the common case, finite normal operands with a normal result (and
+/// option SHOCKCHAIN_FAST_F128, off by default: it changes every float128 operation of the binary).
+/// libgcc's soft-float routines handle every case generically and raise the IEEE exception flags, which
+/// no code of ours reads. These take the common case, finite normal operands with a normal result (and
 /// zeros), in a few integer operations, and hand every other case (NaN, infinity, subnormal operand or result, overflow) to
 /// libgcc's routine (`__real___multf3` and so on). The results are those of IEEE 754 round to nearest
 /// even, the rounding mode of every run, so they are libgcc's bit for bit; only the exception flags
-/// differ (not raised on the fast path). tests/test_f128_arith.cpp compares every routine with
+/// differ (not raised on the fast path). tests/fast/test_f128_arith.cpp compares every routine with
 /// libgcc's on random operands of every exponent distance and on the edge cases of rounding;
-/// docs/PERFORMANCE.md, "Extended precision: where the time goes", has the measured effect.
+/// docs/PERFORMANCE.md has the measured effect.
 
 #include "shockchain/fast/f128_arith.hpp"
 
@@ -63,7 +63,7 @@ int leading_bit(u128 x)
     if (!is_normal(ea) || !is_normal(eb)) return false;
     // |a| >= |b| from here. Selects rather than branches: with operands of mixed signs and sizes, as in
     // the contact law, a branch on the order or on the signs is mispredicted often enough to cost more
-    // than the arithmetic (measured: Google Benchmark row f128/0/1, docs/PERFORMANCE.md).
+    // than the arithmetic.
     const bool swap = (a & ~sign_bit) < (b & ~sign_bit);
     const u128 big = swap ? b : a, small = swap ? a : b;
     const int e_big = swap ? eb : ea, e_small = swap ? ea : eb;

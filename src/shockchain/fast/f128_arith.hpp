@@ -1,11 +1,11 @@
 #pragma once
 /// \file
 /// IEEE binary128 arithmetic on `__float128` with libgcc's results bit for bit, faster on the common
-/// case (src/shockchain/f128_arith.cpp). With SHOCKCHAIN_FAST_F128 (the default) the linker sends the
-/// compilers' calls of `__addtf3`, `__subtf3`, `__multf3` and the comparisons here, so every float128
-/// operation of our code goes through these functions; they are declared here for the tests. The
-/// inline halves() and from_halves() move a `__float128` to and from two 64-bit integers (used by the
-/// limb kernels too).
+/// case (src/shockchain/fast/f128_arith.cpp): part of the fast backend. With SHOCKCHAIN_FAST_F128 (off by
+/// default) the linker sends the compilers' calls of `__addtf3`, `__subtf3`, `__multf3` and the
+/// comparisons here, so every float128 operation of the binary goes through these functions; they are
+/// declared here for the tests. The inline halves() and from_halves() move a `__float128` to and from
+/// two 64-bit integers.
 
 #include <array>
 #include <bit>
@@ -41,7 +41,7 @@ namespace shockchain::f128_arith {
 
 /// The two 64-bit halves of the bits of \p x, low first. Register to register where SSE2 is there:
 /// through memory, the halves stored one by one and loaded as one 128-bit value (from_halves()) miss the
-/// store forwarding, which cost more than a soft-float multiplication here (docs/PERFORMANCE.md).
+/// store forwarding, which costs more than a soft-float multiplication.
 inline std::array<std::uint64_t, 2> halves(__float128 x)
 {
 #ifdef __SSE2__
