@@ -139,7 +139,7 @@ if(SHOCKCHAIN_TESTS)
   add_subdirectory(verification)
 endif()
 
-if(SHOCKCHAIN_FUZZ)
+if(SHOCKCHAIN_FUZZ OR SHOCKCHAIN_TESTS)
   add_subdirectory(tests/fuzz)
 endif()
 if(SHOCKCHAIN_BENCHMARKS)

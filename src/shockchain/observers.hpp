@@ -176,12 +176,11 @@ private:
 /// Verlet (docs/theory.md, "Energy"): with \f$Q = KE - \sum_b \Delta t^2/(8 m_b) F_b^2\f$,
 /// \f$Q_{n+1} - Q_n = \sum_b (F_b^n + F_b^{n+1})/2 \cdot \Delta x_b\f$ exactly. probe(), which verlet_step()
 /// calls with the half-step velocities before and after the force evaluation, adds the trapezoid work
-/// \f$F_b v_b^{n+1/2} \Delta t/2\f$ of each half of the step to a sum per body (and its magnitude to a
-/// second one, the scale of the rounding errors of the sums); finish() adds the bodies.
+/// \f$\sum_b F_b v_b^{n+1/2} \Delta t/2\f$ of each half of the step (and its magnitude, the scale of the
+/// rounding errors of the sum) to the run's total.
 template <class S> class EnergyAudit {
 public:
-    EnergyAudit(const ChainModel<S>& md, const ChainState<S>& st0)
-        : md_(md), w_(static_cast<std::size_t>(md.n) + 1, S(0)), w_abs_(w_.size(), S(0))
+    EnergyAudit(const ChainModel<S>& md, const ChainState<S>& st0) : md_(md)
     {
         const auto [kep0, keh0] = kinetic_energies(md, st0);
         ke0_ = kep0 + keh0;
@@ -190,26 +189,25 @@ public:
         e_scale_ = std::max(1e-300, to_double(ke0_));
     }
 
-    /// The trapezoid work of one half of the step, body by body (the hammer last).
+    /// The trapezoid work of one half of the step. The sum over the particles is taken in four
+    /// interleaved partial sums (i mod 4), added pairwise: a fixed order, the same on every machine, with
+    /// four independent chains of additions instead of one.
     void probe(const ChainState<S>& s)
     {
         using std::abs;
         const std::size_t n = static_cast<std::size_t>(md_.n);
-        const S half_dt = md_.dt / S(2);
-        S* __restrict w = w_.data();
-        S* __restrict wa = w_abs_.data();
         const S* F = s.F.data();
         const S* v = s.v.data();
-        for (std::size_t i = 0; i < n; ++i) {
-            const S dw = F[i] * v[i] * half_dt;
-            w[i] += dw;
-            wa[i] += abs(dw);
-        }
-        if (md_.hammer) {
-            const S dw = s.FH * s.vH * half_dt;
-            w[n] += dw;
-            wa[n] += abs(dw);
-        }
+        S p[4] = {S(0), S(0), S(0), S(0)};
+        std::size_t i = 0;
+        for (; i + 4 <= n; i += 4)
+            for (std::size_t l = 0; l < 4; ++l) p[l] += F[i + l] * v[i + l];
+        for (std::size_t l = 0; i < n; ++i, ++l) p[l] += F[i] * v[i];
+        S acc = (p[0] + p[1]) + (p[2] + p[3]);
+        if (md_.hammer) acc += s.FH * s.vH;
+        acc *= md_.dt / S(2);
+        w_trap_ += acc;
+        w_trap_abs_ += abs(acc);
     }
 
     /// After a step. \p switched: the hydraulic force was removed at its end (hydraulic_switch_off()).
@@ -219,7 +217,7 @@ public:
             // Q jumps by -dt^2/(8M) (FH_new^2 - FH_old^2) with no work done: book it. FH_old is the net
             // force of compute_forces() with the hydraulic force on.
             const S fh_old = md_.P - st.f[0];
-            q_jump_ += -md_.dt * md_.dt / (S(8) * md_.M) * (st.FH * st.FH - fh_old * fh_old);
+            w_trap_ -= md_.dt * md_.dt / (S(8) * md_.M) * (st.FH * st.FH - fh_old * fh_old);
             w_hyd_ = md_.P * st.uH;
         }
         if (st.hydraulic_on) w_hyd_ = md_.P * st.uH;
@@ -242,10 +240,8 @@ public:
         out.energy_balance_end_rel = std::abs(to_double(L.residual)) / e_scale_;
         out.energy_balance_max_rel = std::max(energy_max_rel_, out.energy_balance_end_rel);
         using std::abs;
-        S w_trap = q_jump_, w_trap_abs = S(0);
-        for (std::size_t b = 0; b < w_.size(); ++b) w_trap += w_[b], w_trap_abs += w_abs_[b];
-        const S ident = (shadow(st) - q0_) - w_trap;
-        out.verlet_identity_rel = to_double(abs(ident) / std::max(w_trap_abs, abs(q0_) + eps<S>()));
+        const S ident = (shadow(st) - q0_) - w_trap_;
+        out.verlet_identity_rel = to_double(abs(ident) / std::max(w_trap_abs_, abs(q0_) + eps<S>()));
         out.hammer_ke0_J = to_double(keh0_);
     }
 
@@ -263,8 +259,7 @@ private:
 
     const ChainModel<S>& md_;
     S ke0_, keh0_, q0_;
-    std::vector<S> w_, w_abs_;  ///< trapezoid work per body (the hammer last), and its magnitude
-    S w_hyd_ = S(0), q_jump_ = S(0);
+    S w_hyd_ = S(0), w_trap_ = S(0), w_trap_abs_ = S(0);
     double e_scale_, energy_max_rel_ = 0;
 };
 
