@@ -59,7 +59,9 @@ add_custom_target(shockchain_version
   COMMENT "version header from git describe")
 
 add_library(shockchain_warnings INTERFACE)
-target_compile_options(shockchain_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${SHOCKCHAIN_WERROR}>:-Werror>)
+target_compile_options(shockchain_warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${SHOCKCHAIN_WERROR}>:-Werror>
+  # clang reports an `omp simd` loop it leaves scalar (the sanitizer builds): the result is the same.
+  $<$<CXX_COMPILER_ID:Clang>:-Wno-pass-failed>)
 if(SHOCKCHAIN_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
