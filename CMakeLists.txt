@@ -117,11 +117,13 @@ add_library(shockchain_lib STATIC
   src/shockchain/scene.cpp
   src/shockchain/io.cpp
   src/shockchain/history_csv.cpp
+  src/shockchain/run_output.cpp
   src/shockchain/instantiate_double.cpp
   src/shockchain/instantiate_long_double.cpp
   src/shockchain/instantiate_float128.cpp
   src/shockchain/instantiate_mp50.cpp)
 target_link_libraries(shockchain_lib PUBLIC shockchain_core tomlplusplus::tomlplusplus PRIVATE shockchain_warnings)
+add_dependencies(shockchain_lib shockchain_version)  # run_output.cpp writes the version
 
 add_executable(shockchain
   src/cli/main.cpp
@@ -133,6 +135,13 @@ add_executable(shockchain
 target_include_directories(shockchain PRIVATE src)
 add_dependencies(shockchain shockchain_version)
 target_link_libraries(shockchain PRIVATE shockchain_lib CLI11::CLI11 shockchain_warnings)
+
+# Installable package (CMake config, pkg-config) and the Python module (docs/library.md, docs/python.md).
+include(src/shockchain/cmake/install.cmake)
+option(SHOCKCHAIN_PYTHON "Build the Python module (pybind11, numpy; skipped with a message when not found)" ON)
+if(SHOCKCHAIN_PYTHON)
+  add_subdirectory(src/python)
+endif()
 
 if(SHOCKCHAIN_TESTS)
   enable_testing()

@@ -10,7 +10,8 @@
 #        (tests/fuzz/corpus/, no random seeds), the generated-pages check.
 #   ./tests/run.sh --full   what .ci/run calls: the quick tier, then
 #     4. the Doxygen documentation (target docs; any warning fails);
-#     5. ctest -L full: the compiler-output checks (tests/cli/vectorised.sh);
+#     5. ctest -L 'full|slow': the compiler-output checks (tests/cli/vectorised.sh), the longer
+#        verification checks and the installed-package test;
 #     6. build-asan/: RelWithDebInfo, clang++, -DSHOCKCHAIN_SANITIZE=ON (AddressSanitizer and
 #        UndefinedBehaviorSanitizer, every finding fatal): the Catch test executables and the fuzz
 #        replays under the sanitizers;
@@ -47,8 +48,9 @@ ctest --test-dir build --output-on-failure -j "$jobs" -LE 'slow|full'
 if [ "$full" = 1 ]; then
   stamp "build/: docs (Doxygen, warnings are errors)"
   cmake --build build --target docs
-  stamp "build/: ctest -L full (compiler-output checks)"
-  ctest --test-dir build --output-on-failure -j "$jobs" -L full
+  stamp "build/: ctest -L 'full|slow' (compiler-output checks, the long verification and package tests)"
+  ctest --test-dir build --output-on-failure -j "$jobs" -L 'full|slow'
+
 
   stamp "build-asan/: configure (RelWithDebInfo, clang++, sanitizers)"
   cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \

@@ -3,6 +3,7 @@
 /// series into an output directory, atomically (a temporary directory renamed on success).
 #include "cli/commands.hpp"
 
+#include "shockchain/run_output.hpp"
 #include "shockchain/simulate.hpp"
 #include "shockchain/version.hpp"
 
@@ -22,16 +23,6 @@ namespace fs = std::filesystem;
 namespace {
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_signal(int) { g_interrupted.store(true); }
-
-/// Shortest round-trip text of a double.
-std::string num(double x)
-{
-    if (std::isnan(x)) return "null";
-    if (std::isinf(x)) return x > 0 ? "1e999" : "-1e999";
-    char buf[32];
-    const auto r = std::to_chars(buf, buf + sizeof buf, x);
-    return std::string(buf, r.ptr);
-}
 
 /// Buffered CSV file in the temporary output directory.
 class Csv {
@@ -76,83 +67,6 @@ template <class... T> void row(Csv& c, const T&... xs)
     bool first = true;
     ((first ? void(first = false) : c.sep(), c.field(xs)), ...);
     c.end();
-}
-
-std::string json_array(const std::vector<double>& v)
-{
-    std::string s = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + num(v[i]);
-    return s + "]";
-}
-
-std::string summary_json(const RunSummary& r, const std::string& precision)
-{
-    std::ostringstream o;
-    o << "{\n";
-    const auto kv = [&](const char* k, const std::string& v, bool last = false) {
-        o << "  \"" << k << "\": " << v << (last ? "\n" : ",\n");
-    };
-    kv("shockchain_version", std::string("\"") + version + "\"");
-    kv("precision", "\"" + precision + "\"");
-    o << "  \"backend\": \"" << r.backend << "\",\n";
-    kv("time_step_s", num(r.time_step_s));
-    kv("time_step_rule", r.dt_explicit ? "\"explicit time.dt_s\"" : "\"eq. (19): f_t sqrt(m/k), k of eq. (10)\"");
-    kv("time_step_eq19_s", num(r.dt_eq19_s));
-    kv("f_t", num(r.f_t));
-    kv("end_time_s", num(r.end_time_s));
-    kv("steps", std::to_string(r.steps));
-    kv("wall_time_s", num(r.wall_time_s));
-    kv("contacts", std::to_string(r.contacts));
-    kv("contact_steps_per_s", num(r.contact_steps_per_s));
-    kv("particle_mass_kg", num(r.particle_mass_kg));
-    kv("hammer_mass_kg", num(r.hammer_mass_kg));
-    kv("hammer_energy_J_per_g", num(r.hammer_energy_J_per_g));
-    kv("hammer_ke0_J", num(r.hammer_ke0_J));
-    kv("hydraulic_force_N", num(r.hydraulic_force_N));
-    kv("plastic_stiffness_N_per_m", num(r.plastic_stiffness_N_per_m));
-    kv("yield_overlap_m", num(r.yield_overlap_m));
-    kv("yield_force_jump_N", num(r.yield_force_jump_N));
-    kv("chi_max", num(r.chi_max));
-    kv("front_speed_m_per_s", json_array(r.front_speed_m_per_s));
-    kv("front_passage_time_s", num(r.front_passage_time_s));
-    kv("front_passage_time_definition",
-       "\"full width at half maximum of the first net-force pulse on particle N/2+1\"");
-    kv("front_passage_time_full_s", num(r.front_passage_time_full_s));
-    kv("front_passage_time_full_definition",
-       "\"first positive net-force pulse on particle N/2+1, from 1 % of its peak to its first zero\"");
-    kv("time_shock_at_dead_end_s", num(r.time_shock_at_dead_end_s));
-    kv("dead_end_front_particle", std::to_string(r.dead_end_particle));
-    kv("ke_ratio_at_dead_end", num(r.ke_ratio_at_dead_end));
-    kv("ke_ratio_at_dead_end_vs_initial", num(r.ke_ratio_at_dead_end_vs_initial));
-    kv("ke_ratio_max_first_cycle", num(r.ke_ratio_max_first_cycle));
-    kv("hammer_stop_time_s", num(r.hammer_stop_time_s));
-    kv("half_cycles_until_stop", std::to_string(r.half_cycles_until_stop));
-    kv("shock_cycles_until_stop", num(r.shock_cycles_until_stop));
-    kv("max_compaction_m", num(r.max_compaction_m));
-    kv("max_contact_force_N", num(r.max_contact_force_N));
-    kv("max_radius_ratio", num(r.max_radius_ratio));
-    kv("max_overlap_ratio", num(r.max_overlap_ratio));
-    kv("radius_warning", r.radius_warning ? "true" : "false");
-    kv("energy_balance_max_rel", num(r.energy_balance_max_rel));
-    kv("energy_balance_end_rel", num(r.energy_balance_end_rel));
-    kv("verlet_identity_rel", num(r.verlet_identity_rel));
-    kv("stability_margin_min", num(r.stability_margin_min), true);
-    o << "}\n";
-    return o.str();
-}
-
-std::string manifest_json(const Scene& sc, const RunArgs& a)
-{
-    std::ostringstream o;
-    char date[64];
-    const std::time_t now = std::time(nullptr);
-    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-    o << "{\n  \"shockchain_version\": \"" << version << "\",\n  \"compiler\": \"" << __VERSION__
-      << "\",\n  \"date\": \"" << date << "\",\n  \"scene_file\": \"" << json_escape(a.scene) << "\",\n  \"precision\": \""
-      << a.precision << "\",\n  \"backend\": \"" << a.backend << "\",\n  \"overrides\": [";
-    for (std::size_t i = 0; i < a.sets.size(); ++i) o << (i ? ", " : "") << '"' << json_escape(a.sets[i]) << '"';
-    o << "],\n  \"scene\": " << sc.to_json(2) << "\n}\n";
-    return o.str();
 }
 
 /// Write the CSV series of one run into \p dir; returns the summary.
@@ -236,7 +150,7 @@ int run_command(const RunArgs& a)
             using S = typename decltype(tag)::type;
             return run_into<S>(sc, tmp, a.quiet, backend);
         });
-        atomic_write(tmp / "manifest.json", manifest_json(sc, a));
+        atomic_write(tmp / "manifest.json", manifest_json(sc, a.scene, a.precision, a.backend, a.sets));
         atomic_write(tmp / "summary.json", summary_json(sum, a.precision));
         if (fs::exists(out, ec)) {
             const fs::path old = parent / hidden_name(out, "old");

@@ -1,0 +1,46 @@
+# The Python module `shockchain` (issue 21; docs/python.md). Built by default when pybind11 and a
+# Python 3 with numpy are found; otherwise skipped with a message (SHOCKCHAIN_PYTHON=OFF skips it too).
+# Debian 12: apt-get install pybind11-dev python3-dev python3-numpy python3-pytest python3-mpmath
+#
+# The interpreter is the first python3 that imports numpy: the one on PATH, else /usr/bin/python3 (a
+# version manager's python3 may come first on PATH without Debian's numpy). Set Python3_EXECUTABLE to
+# choose another. The module links the exported targets of src/shockchain/cmake/install.cmake
+# (position-independent, without the optional float128 --wrap arithmetic).
+
+if(NOT Python3_EXECUTABLE)
+  find_program(_shockchain_py NAMES python3 NO_CACHE)
+  foreach(_cand IN ITEMS ${_shockchain_py} /usr/bin/python3)
+    execute_process(COMMAND ${_cand} -c "import numpy" RESULT_VARIABLE _rc OUTPUT_QUIET ERROR_QUIET)
+    if(_rc EQUAL 0)
+      set(Python3_EXECUTABLE ${_cand} CACHE FILEPATH "Python interpreter of the shockchain module")
+      break()
+    endif()
+  endforeach()
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
+if(NOT Python3_FOUND OR NOT pybind11_FOUND OR NOT Python3_EXECUTABLE)
+  message(STATUS "shockchain: Python module not built (needs python3-dev, python3-numpy and pybind11-dev; "
+                 "tests/install_deps.sh installs them)")
+  set(SHOCKCHAIN_PYTHON_MODULE_BUILT OFF PARENT_SCOPE)
+  return()
+endif()
+
+pybind11_add_module(shockchain_python MODULE NO_EXTRAS binding.cpp module.cpp contact.cpp audit.cpp run.cpp run_files.cpp)
+set_target_properties(shockchain_python PROPERTIES OUTPUT_NAME shockchain
+                                                   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+target_include_directories(shockchain_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(shockchain_python shockchain_version)
+target_link_libraries(shockchain_python PRIVATE shockchain_scene_export shockchain_warnings)
+
+set(SHOCKCHAIN_PYTHON_MODULE_BUILT ON PARENT_SCOPE)
+set(SHOCKCHAIN_PYTHON_MODULE_DIR ${CMAKE_BINARY_DIR}/python PARENT_SCOPE)
+set(SHOCKCHAIN_PYTHON_EXECUTABLE ${Python3_EXECUTABLE} PARENT_SCOPE)
+
+# Installed next to the package: P/lib/python3/dist-packages (Debian's layout), or SHOCKCHAIN_PYTHON_INSTALL_DIR.
+set(SHOCKCHAIN_PYTHON_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/python3/dist-packages CACHE STRING
+    "Install folder of the Python module, relative to the prefix")
+install(TARGETS shockchain_python LIBRARY DESTINATION ${SHOCKCHAIN_PYTHON_INSTALL_DIR})

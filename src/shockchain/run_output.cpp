@@ -1,0 +1,102 @@
+/// \file
+/// summary.json and manifest.json (run_output.hpp).
+#include "shockchain/run_output.hpp"
+
+#include "shockchain/io.hpp"
+#include "shockchain/version.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <ctime>
+#include <sstream>
+
+namespace shockchain {
+
+std::string json_number(double x)
+{
+    if (std::isnan(x)) return "null";
+    if (std::isinf(x)) return x > 0 ? "1e999" : "-1e999";
+    char buf[32];
+    const auto r = std::to_chars(buf, buf + sizeof buf, x);
+    return std::string(buf, r.ptr);
+}
+
+static std::string json_array(const std::vector<double>& v)
+{
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + json_number(v[i]);
+    return s + "]";
+}
+
+std::string summary_json(const RunSummary& r, const std::string& precision)
+{
+    std::ostringstream o;
+    o << "{\n";
+    const auto kv = [&](const char* k, const std::string& v, bool last = false) {
+        o << "  \"" << k << "\": " << v << (last ? "\n" : ",\n");
+    };
+    kv("shockchain_version", std::string("\"") + version + "\"");
+    kv("precision", "\"" + precision + "\"");
+    o << "  \"backend\": \"" << r.backend << "\",\n";
+    kv("time_step_s", json_number(r.time_step_s));
+    kv("time_step_rule", r.dt_explicit ? "\"explicit time.dt_s\"" : "\"eq. (19): f_t sqrt(m/k), k of eq. (10)\"");
+    kv("time_step_eq19_s", json_number(r.dt_eq19_s));
+    kv("f_t", json_number(r.f_t));
+    kv("end_time_s", json_number(r.end_time_s));
+    kv("steps", std::to_string(r.steps));
+    kv("wall_time_s", json_number(r.wall_time_s));
+    kv("contacts", std::to_string(r.contacts));
+    kv("contact_steps_per_s", json_number(r.contact_steps_per_s));
+    kv("particle_mass_kg", json_number(r.particle_mass_kg));
+    kv("hammer_mass_kg", json_number(r.hammer_mass_kg));
+    kv("hammer_energy_J_per_g", json_number(r.hammer_energy_J_per_g));
+    kv("hammer_ke0_J", json_number(r.hammer_ke0_J));
+    kv("hydraulic_force_N", json_number(r.hydraulic_force_N));
+    kv("plastic_stiffness_N_per_m", json_number(r.plastic_stiffness_N_per_m));
+    kv("yield_overlap_m", json_number(r.yield_overlap_m));
+    kv("yield_force_jump_N", json_number(r.yield_force_jump_N));
+    kv("chi_max", json_number(r.chi_max));
+    kv("front_speed_m_per_s", json_array(r.front_speed_m_per_s));
+    kv("front_passage_time_s", json_number(r.front_passage_time_s));
+    kv("front_passage_time_definition",
+       "\"full width at half maximum of the first net-force pulse on particle N/2+1\"");
+    kv("front_passage_time_full_s", json_number(r.front_passage_time_full_s));
+    kv("front_passage_time_full_definition",
+       "\"first positive net-force pulse on particle N/2+1, from 1 % of its peak to its first zero\"");
+    kv("time_shock_at_dead_end_s", json_number(r.time_shock_at_dead_end_s));
+    kv("dead_end_front_particle", std::to_string(r.dead_end_particle));
+    kv("ke_ratio_at_dead_end", json_number(r.ke_ratio_at_dead_end));
+    kv("ke_ratio_at_dead_end_vs_initial", json_number(r.ke_ratio_at_dead_end_vs_initial));
+    kv("ke_ratio_max_first_cycle", json_number(r.ke_ratio_max_first_cycle));
+    kv("hammer_stop_time_s", json_number(r.hammer_stop_time_s));
+    kv("half_cycles_until_stop", std::to_string(r.half_cycles_until_stop));
+    kv("shock_cycles_until_stop", json_number(r.shock_cycles_until_stop));
+    kv("max_compaction_m", json_number(r.max_compaction_m));
+    kv("max_contact_force_N", json_number(r.max_contact_force_N));
+    kv("max_radius_ratio", json_number(r.max_radius_ratio));
+    kv("max_overlap_ratio", json_number(r.max_overlap_ratio));
+    kv("radius_warning", r.radius_warning ? "true" : "false");
+    kv("energy_balance_max_rel", json_number(r.energy_balance_max_rel));
+    kv("energy_balance_end_rel", json_number(r.energy_balance_end_rel));
+    kv("verlet_identity_rel", json_number(r.verlet_identity_rel));
+    kv("stability_margin_min", json_number(r.stability_margin_min), true);
+    o << "}\n";
+    return o.str();
+}
+
+std::string manifest_json(const Scene& sc, const std::string& scene_file, const std::string& precision,
+                          const std::string& backend, const std::vector<std::string>& sets)
+{
+    std::ostringstream o;
+    char date[64];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+    o << "{\n  \"shockchain_version\": \"" << version << "\",\n  \"compiler\": \"" << __VERSION__
+      << "\",\n  \"date\": \"" << date << "\",\n  \"scene_file\": \"" << json_escape(scene_file) << "\",\n  \"precision\": \""
+      << precision << "\",\n  \"backend\": \"" << backend << "\",\n  \"overrides\": [";
+    for (std::size_t i = 0; i < sets.size(); ++i) o << (i ? ", " : "") << '"' << json_escape(sets[i]) << '"';
+    o << "],\n  \"scene\": " << sc.to_json(2) << "\n}\n";
+    return o.str();
+}
+
+} // namespace shockchain
