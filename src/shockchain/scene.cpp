@@ -140,7 +140,7 @@ std::string range_text(const KeySpec& k)
     case Range::non_negative: return "[0, inf)";
     case Range::poisson: return "(-1, 0.5)";
     case Range::count: return "integer >= 1";
-    case Range::chain_count: return "integer >= 2";
+    case Range::chain_count: return "integer 2 .. 100000000";
     case Range::f_t: return "(0, 2]";
     }
     return "";
@@ -185,7 +185,8 @@ void check_range(const KeySpec& spec, const std::string& v, const std::string& o
     case Range::non_negative: if (!(d >= 0)) fail("out of range"); break;
     case Range::poisson: if (!(d > -1 && d < 0.5)) fail("out of range"); break;
     case Range::count: if (!(d >= 1) || d != std::floor(d)) fail("out of range"); break;
-    case Range::chain_count: if (!(d >= 2) || d != std::floor(d)) fail("out of range"); break;
+    // Up to 10^8 particles: about 100 bytes each (docs/PERFORMANCE.md, peak memory), 10 GB.
+    case Range::chain_count: if (!(d >= 2 && d <= 1e8) || d != std::floor(d)) fail("out of range"); break;
     case Range::f_t: if (!(d > 0 && d <= 2)) fail("out of range"); break;
     }
 }

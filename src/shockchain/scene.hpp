@@ -24,7 +24,7 @@ enum class Range {
     non_negative,       ///< [0, inf)
     poisson,            ///< (-1, 0.5)
     count,              ///< integer >= 1
-    chain_count,        ///< integer >= 2
+    chain_count,        ///< integer 2 .. 10^8
     f_t,                ///< (0, 2]
 };
 

@@ -88,9 +88,16 @@ template <class S> RunSetup<S> make_setup(const Scene& sc)
                          fmt(md.dt, 6) + " s");
     using std::ceil;
     using std::llround;
-    r.steps = static_cast<long long>(llround(r.end_time / md.dt));
+    // At most 10^12 steps (days of wall time even for the Hertz chain; llround() overflows near 9e18).
+    const S n_steps = r.end_time / md.dt;
+    if (!(n_steps <= S(1e12)))
+        throw InputError("scene key 'time.end_s' = " + sc.text("time.end_s") + ": " + fmt(n_steps, 3) +
+                         " steps of " + fmt(md.dt, 6) + " s; valid range up to 1e12 steps");
+    r.steps = static_cast<long long>(llround(n_steps));
     const S interval = sc.real<S>("output.interval_s");
-    r.out_every = std::max<long long>(1, static_cast<long long>(llround(interval / md.dt)));
+    // An interval longer than the run gives one frame at each end (and keeps llround() in range).
+    const S every = std::min(interval / md.dt, std::max(n_steps, S(1)));
+    r.out_every = std::max<long long>(1, static_cast<long long>(llround(every)));
     r.end_margin = static_cast<int>(sc.integer("diagnostics.end_margin"));
     if (!sc.is_explicit("diagnostics.end_margin")) r.end_margin = std::min(r.end_margin, std::max(0, (md.n - 3) / 2));
     if (2 * r.end_margin + 3 > md.n && sc.is_explicit("diagnostics.end_margin"))
