@@ -150,6 +150,16 @@ if(SHOCKCHAIN_TESTS)
   add_subdirectory(verification)
 endif()
 
+# LAMMPS: pair style shockchain, shockchain-lmp and their tests (docs/lammps.md). Built whenever
+# liblammps-dev and the matching LAMMPS source headers are found (src/lammps/CMakeLists.txt); not in the
+# sanitizer and fuzzing builds (liblammps is not instrumented).
+if(NOT SHOCKCHAIN_SANITIZE AND NOT SHOCKCHAIN_FUZZ)
+  add_subdirectory(src/lammps)
+  if(SHOCKCHAIN_TESTS AND SHOCKCHAIN_LMP_FOUND)
+    add_subdirectory(verification/lammps)
+  endif()
+endif()
+
 if(SHOCKCHAIN_FUZZ OR SHOCKCHAIN_TESTS)
   add_subdirectory(tests/fuzz)
 endif()

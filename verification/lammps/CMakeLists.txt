@@ -1,0 +1,44 @@
+# LAMMPS pair style shockchain against the reference (issue 20; docs/lammps.md). Included by the top-level
+# CMakeLists.txt when shockchain-lmp is built and SHOCKCHAIN_TESTS=ON. Label `lammps`; runtimes on the
+# 2-core reference machine in brackets. The reports go to the build tree.
+set(_py /usr/bin/python3)
+set(_src ${CMAKE_CURRENT_SOURCE_DIR})
+set(_bin ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME lammps_two_spheres_match_shockchain_contact_and_closed_form_restitution        # [12 s]
+         COMMAND ${_py} ${_src}/two_sphere.py $<TARGET_FILE:shockchain-lmp> $<TARGET_FILE:shockchain>
+                 ${_bin}/two_sphere.md)
+set_tests_properties(lammps_two_spheres_match_shockchain_contact_and_closed_form_restitution
+                     PROPERTIES LABELS "lammps" TIMEOUT 300)
+add_test(NAME lammps_paper_scene_matches_shockchain_run_to_1e-9                              # [12 s]
+         COMMAND ${_py} ${_src}/paper_scene.py $<TARGET_FILE:shockchain-lmp> $<TARGET_FILE:shockchain>
+                 ${_bin}/paper_scene.md)
+add_test(NAME lammps_paper_scene_identical_on_1_2_4_ranks                                     # [9 s]
+         COMMAND ${_py} ${_src}/paper_scene.py $<TARGET_FILE:shockchain-lmp> $<TARGET_FILE:shockchain>
+                 ${_bin}/paper_scene_ranks.md --ranks 2,4)
+set_tests_properties(lammps_paper_scene_matches_shockchain_run_to_1e-9 lammps_paper_scene_identical_on_1_2_4_ranks
+                     PROPERTIES LABELS "lammps" TIMEOUT 300)
+if(TARGET shockchain-lmp-mutant)
+  add_test(NAME lammps_audit_passes_the_port_and_fails_a_mutant                              # [9 s]
+           COMMAND ${_py} ${_src}/audit_port.py $<TARGET_FILE:shockchain-lmp> $<TARGET_FILE:shockchain-lmp-mutant>
+                   $<TARGET_FILE:shockchain> ${_bin}/audit_port.md)
+  set_tests_properties(lammps_audit_passes_the_port_and_fails_a_mutant PROPERTIES LABELS "lammps" TIMEOUT 300)
+endif()
+# The 3D scene: 10^4 spheres compacted on 1 and 2 ranks (a few minutes on a loaded machine): slow.
+add_test(NAME lammps_die_compaction_1e4_spheres
+         COMMAND ${_py} ${_src}/die_compaction.py $<TARGET_FILE:shockchain-lmp> ${_bin}/lammps_die_compaction.md
+                 ${_bin}/lammps_die_compaction.png)
+set_tests_properties(lammps_die_compaction_1e4_spheres PROPERTIES LABELS "lammps;slow" TIMEOUT 1800)
+add_test(NAME lammps_bad_input_names_key_value_and_range                                     # [2 s]
+         COMMAND ${_py} ${_src}/bad_input.py $<TARGET_FILE:shockchain-lmp>)
+set_tests_properties(lammps_bad_input_names_key_value_and_range PROPERTIES LABELS "lammps" TIMEOUT 120)
+add_test(NAME lammps_configure_rejects_mismatched_headers                                    # [1 s]
+         COMMAND ${_src}/configure_check.sh ${CMAKE_SOURCE_DIR}/src/lammps/check_headers.cmake ${SHOCKCHAIN_LMP_CHECK_ARGS})
+set_tests_properties(lammps_configure_rejects_mismatched_headers PROPERTIES LABELS "lammps" TIMEOUT 120)
+add_test(NAME lammps_pair_write_gives_the_virgin_loading_curve                              # [1 s]
+         COMMAND ${_py} ${_src}/pair_write_check.py $<TARGET_FILE:shockchain-lmp> $<TARGET_FILE:shockchain>)
+set_tests_properties(lammps_pair_write_gives_the_virgin_loading_curve PROPERTIES LABELS "lammps" TIMEOUT 120)
+# The plain deck verification/lammps/in.paper2011 (written as a user would) against shockchain run: 4 full
+# runs (about 40 s on a loaded machine): slow.
+add_test(NAME lammps_plain_paper_deck_matches_shockchain_run
+         COMMAND ${_py} ${_src}/plain_deck.py $<TARGET_FILE:shockchain-lmp> $<TARGET_FILE:shockchain>)
+set_tests_properties(lammps_plain_paper_deck_matches_shockchain_run PROPERTIES LABELS "lammps;slow" TIMEOUT 600)
