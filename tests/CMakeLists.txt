@@ -63,22 +63,17 @@ endfunction()
 
 shockchain_catch_test(test_within_eps SOURCES support/test_within_eps.cpp CATEGORIES unit)
 shockchain_catch_test(test_material SOURCES test_material.cpp CATEGORIES unit)
-shockchain_catch_test(test_scalar_math SOURCES test_scalar_math.cpp CATEGORIES unit)
-if(SHOCKCHAIN_FAST_F128)
-  shockchain_catch_test(test_f128_arith SOURCES test_f128_arith.cpp CATEGORIES unit)
-endif()
+shockchain_catch_test(test_scalar SOURCES test_scalar.cpp CATEGORIES unit)
 shockchain_catch_test(test_elastic_hertz_eq03 SOURCES contact/test_elastic_hertz_eq03.cpp CATEGORIES unit property)
 shockchain_catch_test(test_plastic_storakers_eq05_10 SOURCES contact/test_plastic_storakers_eq05_10.cpp
   CATEGORIES unit property)
 shockchain_catch_test(test_unloading_mesarovic_johnson_eq11_16
   SOURCES contact/test_unloading_mesarovic_johnson_eq11_16.cpp CATEGORIES unit property)
-shockchain_catch_test(test_atan_unit SOURCES contact/test_atan_unit.cpp CATEGORIES unit)
 shockchain_catch_test(test_regime SOURCES contact/test_regime.cpp CATEGORIES unit property)
 shockchain_catch_test(test_regime_stiffness SOURCES contact/test_regime_stiffness.cpp CATEGORIES unit property)
 shockchain_catch_test(test_regime_energy SOURCES contact/test_regime_energy.cpp LIBS GSL::gsl CATEGORIES property)
 shockchain_catch_test(test_precision_ladder SOURCES test_precision_ladder.cpp CATEGORIES precision)
 shockchain_catch_test(test_scene_law SOURCES test_scene_law.cpp LIBS shockchain_lib CATEGORIES unit)
-shockchain_catch_test(test_chain_kernel SOURCES chain/test_chain_kernel.cpp CATEGORIES unit property)
 
 # CLI tests: shell scripts that run the built binary.
 find_program(SHOCKCHAIN_BASH bash REQUIRED)
@@ -88,13 +83,7 @@ foreach(script contact_bad_input contact_output bench ab)
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties("cli: ${script}" PROPERTIES LABELS "cli")
 endforeach()
-# The float128 arithmetic of the binary is ours (machine code: the --wrap of SHOCKCHAIN_FAST_F128 in effect).
-if(SHOCKCHAIN_FAST_F128)
-  add_test(NAME "cli: f128_wrapped"
-           COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/f128_wrapped.sh $<TARGET_FILE:shockchain>)
-  set_tests_properties("cli: f128_wrapped" PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77)
-endif()
-# The chain kernel's loops are vectorised (machine code; skipped, exit 77, where it does not apply).
+# The fast backend's Hertz loop is vectorised (machine code; skipped, exit 77, where it does not apply).
 add_test(NAME "cli: vectorised"
          COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/vectorised.sh $<TARGET_FILE:shockchain>
                  ${CMAKE_CXX_COMPILER_ID} "${CMAKE_BUILD_TYPE}")
@@ -104,6 +93,8 @@ set_tests_properties("cli: vectorised" PROPERTIES LABELS "cli" SKIP_RETURN_CODE 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/chain/CMakeLists.txt)
   add_subdirectory(chain)
 endif()
+# Tests of the fast backend (src/shockchain/fast/) against the reference live in tests/fast/.
+add_subdirectory(fast)
 
 # `shockchain_tests`: every Catch test executable (the sanitizer tree of tests/run.sh builds this).
 get_property(_all_catch_tests GLOBAL PROPERTY SHOCKCHAIN_CATCH_TESTS)

@@ -1,8 +1,11 @@
 /// \file
 /// src/shockchain/scene_law.hpp and pairs.hpp: from the default Scene (the paper's section 4) to the three
-/// contact laws, and the validity limit chi < 1 of eq. (11).
+/// contact laws, and the validity limit chi < 1 of eq. (11); the text keys of scene_law.hpp and
+/// scene_setup.hpp parsed to their enumerators, a bad value an InputError (never a silent fall-back).
 /// Error-bound convention: see tests/test_material.cpp (u = eps/2 per correctly rounded operation).
+#include "shockchain/errors.hpp"
 #include "shockchain/scene_law.hpp"
+#include "shockchain/scene_setup.hpp"
 
 #include "support/reference.hpp"
 #include "support/within_eps.hpp"
@@ -88,4 +91,20 @@ TEMPLATE_LIST_TEST_CASE("chi of eq (11) reaches 1 for a tiny yield stress or a l
         INFO(set << ": chi_max = " << to_double(chi_max(law)));
         CHECK(chi_max(law) >= S(1));
     }
+}
+
+TEST_CASE("text keys parse to their enumerators and a bad value is an InputError naming key, value and valid values",
+          "[unit]")
+{
+    CHECK(parse_hydraulic("always") == HydraulicMode::always);
+    CHECK(parse_hydraulic("until_stop") == HydraulicMode::until_stop);
+    CHECK(parse_hydraulic("never") == HydraulicMode::never);
+    CHECK(parse_model("hertz") == ContactModel::hertz);
+    using Catch::Matchers::Contains;
+    CHECK_THROWS_AS(parse_hydraulic("sometimes"), InputError);
+    CHECK_THROWS_WITH(parse_hydraulic("sometimes"), Contains("hydraulic.mode") && Contains("sometimes") &&
+                                                        Contains("always, until_stop, never"));
+    CHECK_THROWS_WITH(parse_hydraulic("Always"), Contains("valid values"));  // case matters
+    CHECK_THROWS_AS(parse_model("elastic"), InputError);
+    CHECK_THROWS_WITH(parse_model("elastic"), Contains("contact.model") && Contains("elastic"));
 }

@@ -1,6 +1,6 @@
 # Tests of the chain solver: src/shockchain/chain.hpp (eqs. (17)-(18)), timestep_eq19.hpp,
-# simulate.hpp (energy ledger, discrete Verlet identity, stability monitor, front tracker) and the
-# `shockchain run` command (src/cli/run_cmd.cpp). Included by tests/CMakeLists.txt.
+# simulate.hpp, scene_setup.hpp, observers.hpp (energy ledger, discrete Verlet identity, stability monitor,
+# front tracker) and the `shockchain run` command (src/cli/run_cmd.cpp). Included by tests/CMakeLists.txt.
 #
 # Categories (one per test case, each a ctest label; see tests/CMakeLists.txt):
 #   [property]     a relation the solver must satisfy (identity, stability limit, paper scene physics)
@@ -25,7 +25,6 @@ inline const char* const work_root = \"${CMAKE_CURRENT_BINARY_DIR}/work\";
 
 set(chain_tests
   test_simulate_ledger_convergence:convergence
-  test_chain_advance:property,unit
   test_simulate_verlet_identity:property
   test_simulate_stability:property,cli
   test_simulate_paper_scene:property

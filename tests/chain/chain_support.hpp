@@ -101,10 +101,11 @@ end_margin = 3
 )";
 }
 
-/// Run a scene in scalar S with an optional frame sink.
-template <class S> RunSummary run(const Scene& sc, const FrameSink<S>& sink = nullptr)
+/// Run a scene in scalar S with an optional frame sink, on the reference backend unless told otherwise.
+template <class S>
+RunSummary run(const Scene& sc, const FrameSink<S>& sink = nullptr, BackendKind backend = BackendKind::reference)
 {
-    return simulate<S>(make_setup<S>(sc), sink, nullptr, nullptr);
+    return simulate<S>(backend, make_setup<S>(sc), sink, nullptr, nullptr);
 }
 
 /// Decimal text of a double that round-trips (for Scene::set of computed values).

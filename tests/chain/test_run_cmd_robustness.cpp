@@ -126,6 +126,19 @@ TEST_CASE("shockchain run rejects --precision quad as a usage error listing the 
                     {"usage error", "--precision quad", "double, long-double, float128, mp50"});
 }
 
+TEST_CASE("shockchain run rejects --backend nope as a usage error listing the valid values", "[cli]")
+{
+    expect_rejected("backend", {"good.toml", "--backend", "nope"}, exit_usage,
+                    {"--backend nope", "valid values are reference, fast"});
+}
+
+TEST_CASE("shockchain run rejects hydraulic.mode = sometimes naming key, value and the valid values", "[cli]")
+{
+    // An input error (exit 2), never a silent fall-back to another mode.
+    expect_rejected("hydraulic_mode", {"good.toml", "--set", "hydraulic.mode=sometimes"}, exit_input,
+                    {"hydraulic.mode", "sometimes", "always", "until_stop", "never"});
+}
+
 TEST_CASE("shockchain run reports a missing scene file as an I/O error naming it", "[cli]")
 {
     expect_rejected("missing", {"no_such_scene.toml"}, exit_io, {"I/O error", "no_such_scene.toml"});
@@ -185,6 +198,40 @@ TEST_CASE("shockchain run is deterministic: two runs give identical CSVs and sum
         const std::string sa = slurp(a / "summary.json"), sb = slurp(b / "summary.json");
         CHECK(without_timing(sa) == without_timing(sb));
         CHECK(without_timing(sa).size() + 100 > sa.size());  // only the two timing lines were dropped
+    }
+}
+
+TEST_CASE("shockchain run --backend fast writes the files of --backend reference but for timing and the backend name",
+          "[cli]")
+{
+    // The fast backend's bits are the reference's (tests/fast/); here the command: the same CSVs, and
+    // summary.json the same but for the timing lines and "backend".
+    const fs::path dir = fresh_dir("backends");
+    const fs::path scene = write_scene(dir, "good.toml", good_scene());
+    for (const char* model : {"elastoplastic", "hertz"}) {  // hertz: the fast backend's own Hertz loop
+        INFO("contact.model = " << model);
+        const fs::path r = dir / (std::string(model) + "_reference"), f = dir / (std::string(model) + "_fast");
+        const std::vector<std::string> common{"--quiet", "--set", "time.end_s=2e-6", "--set",
+                                              std::string("contact.model=") + model, "--set", "adhesion.enabled=false"};
+        std::vector<std::string> args_r{"run", scene.string(), "--out", r.string(), "--backend", "reference"},
+            args_f{"run", scene.string(), "--out", f.string(), "--backend", "fast"};
+        args_r.insert(args_r.end(), common.begin(), common.end());
+        args_f.insert(args_f.end(), common.begin(), common.end());
+        REQUIRE(run_cli(args_r, dir).exit_code == exit_ok);
+        REQUIRE(run_cli(args_f, dir).exit_code == exit_ok);
+        for (const char* csv : {"series.csv", "particles.csv", "contacts.csv"}) {
+            INFO(csv);
+            const std::string tr = slurp(r / csv);
+            CHECK(tr.size() > 1000);
+            CHECK(tr == slurp(f / csv));
+        }
+        const std::string sr = without_timing(slurp(r / "summary.json")), sf = without_timing(slurp(f / "summary.json"));
+        CHECK_THAT(sr, Contains("\"backend\": \"reference\""));
+        CHECK_THAT(sf, Contains("\"backend\": \"fast\""));
+        const auto drop_backend = [](const std::string& j) {
+            return std::regex_replace(j, std::regex("\"backend\": \"[a-z]+\""), "\"backend\": -");
+        };
+        CHECK(drop_backend(sr) == drop_backend(sf));
     }
 }
 

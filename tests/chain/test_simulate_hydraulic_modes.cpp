@@ -47,7 +47,7 @@ ModeRun run_mode(const std::string& mode)
             ++m.work_mismatch;
         }
     };
-    m.summary = simulate<double>(setup, sink, nullptr, nullptr);
+    m.summary = simulate<double>(BackendKind::reference, setup, sink, nullptr, nullptr);
     return m;
 }
 

@@ -133,7 +133,7 @@ Level run_level(const std::string& f_t)
         }
         first = false;
     };
-    const RunSummary s = simulate<double>(setup, sink, nullptr, nullptr);
+    const RunSummary s = simulate<double>(BackendKind::reference, setup, sink, nullptr, nullptr);
     L.max_rel = s.energy_balance_max_rel;
     L.kink_drift = L.kink_envelope > 0 ? weighted_drift / L.kink_envelope : 0;
     L.kink_defect /= ke0;

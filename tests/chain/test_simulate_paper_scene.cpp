@@ -60,7 +60,7 @@ FrontFit first_half_cycle(const Scene& scene)
         for (int i = margin; i < n - margin; ++i)
             if (!std::isnan(arrivals[static_cast<std::size_t>(i)])) ts.push_back(arrivals[static_cast<std::size_t>(i)]), xs.push_back(d * i);
     };
-    const RunSummary r = simulate<double>(setup, sink, nullptr, nullptr);
+    const RunSummary r = simulate<double>(BackendKind::reference, setup, sink, nullptr, nullptr);
     FrontFit f;
     f.n = n;
     f.margin = margin;

@@ -24,7 +24,22 @@
 ///                                                               ulp(v_H), increments << v_H)
 ///                  + sqrt(K) dt df/M                           (the tool-force error, sign-changing)
 ///   hammer position: Z sqrt(K/6) eps u_H + t dv_H              (its own drift rounding, and v_H's error)
-/// The ratio measured/bound is reported; it is ~1e-2 at the end of each horizon.
+/// The ratio measured/bound is reported. Measured (Release, g++ 12, 2-core AMD EPYC): force 0.058 of the bound
+/// at worst over the run and 0.019 at the end (float128 to 30 us; long double to the stop: 0.054 and 0.022),
+/// hammer velocity 0.30, hammer position 0.067. The force bound is 97 % the rounding-walk term.
+///
+/// Why the force bound is not sharper (issue 19, item 8): the rounding-walk term is a model of the standard
+/// deviation of the accumulated displacement rounding, taken at Z = 6 so that another realisation (another
+/// compiler or ISA changes every rounding) cannot fail it by chance; its scale k_rep,max eps u_max uses
+/// ulp(u) <= eps |u| (attained at powers of two) and the largest stiffness and displacement of the chain
+/// for every contact, since the perturbations travel along the chain (a neutrally stable system carries
+/// them as waves) and the error at one contact is not set by its own stiffness and displacement alone. A
+/// sharper bound would need the spread of the injected errors over the contacts and the correlation of
+/// the roundings of neighbouring displacements, which the scheme does not fix and which depend on the
+/// solution itself (a bound fitted to one realisation's measured error would be no bound). What the test
+/// does see: a systematic error of one type's arithmetic (a wrong operation, a biased rounding) grows
+/// linearly in K rather than as sqrt(K) (at K = 25000 that is 65 times the walk's standard deviation
+/// sqrt(K/6)); the hammer velocity bound, at 0.30, is the sharp one.
 
 #include "chain_support.hpp"
 
@@ -71,14 +86,17 @@ template <class S> void compare(const Scene& sc)
     for (const Frame& fr : b)
         for (double f : fr.f) f_max = std::max(f_max, std::abs(f));
     double worst_f = 0, worst_v = 0, worst_u = 0;  // measured / bound
+    double tA = 0, tB = 0, tC = 0;  // the three terms of the force bound at the last frame
     int failures = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
         const Frame &x = a[i], &y = b[i];
         REQUIRE(x.step == y.step);
         const double K = static_cast<double>(y.step);
         const double omega_max = std::sqrt(2 * 2 * y.k_max / s.model.m);  // Gershgorin, timestep_eq19.hpp
-        const double df_bound = Z * y.k_max * eps_d * y.u_max * std::sqrt(K / 6) + 16 * eps_d * f_max +
-                                10 * omega_max * y.t * eps_d * f_max;
+        tA = Z * y.k_max * eps_d * y.u_max * std::sqrt(K / 6);
+        tB = 16 * eps_d * f_max;
+        tC = 10 * omega_max * y.t * eps_d * f_max;
+        const double df_bound = tA + tB + tC;
         double df = 0;
         for (std::size_t j = 0; j < y.f.size(); ++j) df = std::max(df, std::abs(x.f[j] - y.f[j]));
         const double dv_bound = Z * std::sqrt(K / 6) * eps_d * v0 + std::sqrt(K) * dt * df_bound / M;
@@ -100,7 +118,9 @@ template <class S> void compare(const Scene& sc)
     for (std::size_t j = 0; j < last.f.size(); ++j) df_end = std::max(df_end, std::abs(a.back().f[j] - last.f[j]));
     INFO("double vs " << precision_name<S>() << " to t = " << last.t << " s (" << last.step << " steps): force difference "
                       << df_end / (eps_d * f_max) << " eps f_max at the end; worst measured/bound: force " << worst_f
-                      << ", hammer velocity " << worst_v << ", hammer position " << worst_u);
+                      << ", hammer velocity " << worst_v << ", hammer position " << worst_u
+                      << "; force bound terms at the end: rounding walk " << tA / (eps_d * f_max) << ", law " << tB / (eps_d * f_max)
+                      << ", parameter phase " << tC / (eps_d * f_max) << " eps f_max");
     CHECK(failures == 0);
 }
 

@@ -69,7 +69,7 @@ TEMPLATE_TEST_CASE("discrete Verlet identity holds to a rounding count of eps of
             if (std::isnan(f0_after_stop) && !st.hydraulic_on && mdl.hydraulic == HydraulicMode::until_stop)
                 f0_after_stop = to_double(st.f[0]);
         };
-        const RunSummary r = simulate<S>(setup, sink, nullptr, nullptr);
+        const RunSummary r = simulate<S>(BackendKind::reference, setup, sink, nullptr, nullptr);
         // Frames come every out_every steps: between two of them KE can rise by at most power_max times
         // the interval (and the power by a like relative amount, which the factor 2 on G covers).
         const double K = static_cast<double>(r.steps), n = md.n;

@@ -4,7 +4,7 @@
 /// paper's section 3 sequence (reload past h0 reactivates eq. (8)).
 ///
 /// Error-bound convention: see tests/test_material.cpp (u = eps/2 per correctly rounded operation;
-/// the library atan2 within bounds::atan2_u: 1 ulp = 2 u, 3 u for float128; at (1, 0) exactly the rounded
+/// the library atan2 within bounds::atan2_u (tests/support/bounds.hpp); at (1, 0) exactly the rounded
 /// pi/2, tested in test_unloading_mesarovic_johnson_eq11_16.cpp). Bounds used repeatedly:
 /// - eq. (3) as the law computes it, c h sqrt(h) with c = (4/3) E* sqrt(R0): 4/3, E*, sqrt(R0), the product
 ///   (4 u), then c h, sqrt(h), the product (3 u): 7 u.
@@ -382,4 +382,197 @@ TEMPLATE_LIST_TEST_CASE("contact radius is continuous from loading to unloading"
     const S hv = law.h_y / S(2);
     update(law, v, hv);
     CHECK(contact_radius(law, v, hv) == hertz::contact_radius(law.p.R0, hv));
+}
+
+namespace {
+template <class S> struct Step {
+    S f, k;
+    ContactHistory<S> c;
+};
+
+/// update<true>() on a copy of \p c0 at overlap \p h: force, repulsive stiffness, history after.
+template <class S> Step<S> step(const ContactLaw<S>& law, const ContactHistory<S>& c0, const S& h)
+{
+    Step<S> r{S(0), S(-1), c0};
+    r.f = update<true>(law, r.c, h, &r.k);
+    return r;
+}
+
+template <class S> ContactHistory<S> yielded_at(const ContactLaw<S>& law, const S& h0, Regime r, const S& h_prev)
+{
+    ContactHistory<S> c;
+    c.yielded = true;
+    c.h0 = h0;
+    c.a0 = sqrt_rn(law.two_c2_R0 * h0);  // eq. (9)
+    c.regime = r;
+    c.opened = r == Regime::open;
+    c.h_prev = h_prev;
+    return c;
+}
+
+/// (h0, h) with h0 >= \p h0 and s = (h0 - h)/delta == 1 exactly in update()'s operations (delta = 2 p0 a0 / E*
+/// as delta_per_a0 a0, a0 of eq. (9)): the first found by stepping h0 and h ulp by ulp.
+template <class S> std::pair<S, S> at_s_one(const ContactLaw<S>& law, S h0)
+{
+    for (int t = 0; t < 100000; ++t, h0 = boost::math::float_next(h0)) {
+        const S d = law.delta_per_a0 * sqrt_rn(law.two_c2_R0 * h0);
+        S h = boost::math::float_advance(h0 - d, -3);
+        for (int i = 0; i < 7; ++i, h = boost::math::float_next(h))
+            if ((h0 - h) / d == S(1)) return {h0, h};
+    }
+    FAIL("no overlap with s = 1 found");
+    return {};
+}
+} // namespace
+
+TEMPLATE_LIST_TEST_CASE("update() takes every branch of section 3 with the operations of its equation, and the label rule",
+                        "[unit]", Scalars)
+{
+    // Each branch of update() on single contacts, against its equation written out here with the same
+    // operations (so the same bits: the claim is which branch is taken and with what history, exactly;
+    // the equations' values against 100 digits are the tests above and in the eq.-named files). The
+    // square root is sqrt_rn(), the correctly rounded one (tests/test_scalar.cpp).
+    using S = TestType;
+    const bool adh = GENERATE(false, true);
+    INFO("adhesion " << adh);
+    {
+        const ContactLaw<S> law = law_of<S>(PairType::particle_particle, adh);
+        const S E = law.p.E_star, hy = law.h_y, A = law.A;
+        REQUIRE(hy > S(0));
+        const auto adhesive = [&](const S& a) { return adh ? adhesion::force(A, a) : S(0); };
+
+        SECTION("virgin: separated at h < 0 and h = 0, Hertz eq. (3) below h_y, plastic eq. (8) from h = h_y")
+        {
+            for (const S& h : {S(0), -hy}) {
+                const Step<S> r = step(law, ContactHistory<S>{}, h);
+                CHECK(r.c.regime == Regime::separated);
+                CHECK(!r.c.yielded);
+                CHECK(r.f == S(0));
+                CHECK(r.k == S(0));
+                CHECK(r.c.h_prev == h);
+            }
+            const S h = prior(hy);
+            Step<S> r = step(law, ContactHistory<S>{}, h);
+            CHECK(r.c.regime == Regime::elastic);
+            CHECK(!r.c.yielded);
+            CHECK(r.f == law.hertz_c * h * sqrt_rn(h) + adhesive(sqrt_rn(law.beta_el_R0 * h)));
+            CHECK(r.k == S(2) * E * sqrt_rn(law.p.R0 * h));
+            r = step(law, ContactHistory<S>{}, hy);
+            CHECK(r.c.regime == Regime::plastic);
+            CHECK(r.c.yielded);
+            CHECK(!r.c.opened);
+            CHECK(r.c.h0 == hy);
+            CHECK(r.c.a0 == sqrt_rn(law.two_c2_R0 * hy));  // eq. (9)
+            CHECK(r.f == law.k * hy + adhesive(r.c.a0));  // eq. (8)
+            CHECK(r.k == S(2) * E * r.c.a0);
+        }
+        SECTION("yielded: plastic at h = h0 exactly and beyond it (h0 and a0 raised), from any label")
+        {
+            const S h0 = S(3) * hy;
+            for (const Regime before : {Regime::plastic, Regime::unloading, Regime::reloading, Regime::open})
+                for (const S& h : {h0, boost::math::float_next(h0), S(2) * h0}) {
+                    INFO("before " << regime_name(before) << ", h / h0 = " << to_double(h / h0));
+                    const ContactHistory<S> c0 = yielded_at(law, h0, before, h0 / S(2));
+                    const Step<S> r = step(law, c0, h);
+                    CHECK(r.c.regime == Regime::plastic);
+                    CHECK(r.c.opened == c0.opened);
+                    CHECK(r.c.h0 == h);
+                    CHECK(r.c.a0 == sqrt_rn(law.two_c2_R0 * h));
+                    CHECK(r.f == law.k * h + adhesive(r.c.a0));
+                    CHECK(r.k == S(2) * E * r.c.a0);
+                    CHECK(r.c.h_prev == h);
+                }
+        }
+        SECTION("yielded: open at s = 1 exactly and beyond (h <= 0 too), no force, h0 and a0 kept")
+        {
+            const auto [h0, h_s1] = at_s_one(law, S(4) * hy);
+            REQUIRE((h0 - h_s1) / (law.delta_per_a0 * sqrt_rn(law.two_c2_R0 * h0)) == S(1));
+            const S below = prior(h_s1);  // s > 1 by at most an ulp
+            for (const S& h : {h_s1, below, h_s1 / S(2), -hy}) {
+                for (const Regime before : {Regime::plastic, Regime::unloading, Regime::reloading, Regime::open}) {
+                    const ContactHistory<S> c0 = yielded_at(law, h0, before, h0 - (h0 - h_s1) / S(2));
+                    const Step<S> r = step(law, c0, h);
+                    CHECK(r.c.regime == Regime::open);
+                    CHECK(r.c.opened);
+                    CHECK(r.f == S(0));
+                    CHECK(r.k == S(0));
+                    CHECK(r.c.h0 == h0);
+                    CHECK(r.c.a0 == c0.a0);
+                    CHECK(r.c.h_prev == h);
+                }
+            }
+            // One ulp above, s < 1: eq. (15) at x = a/a0 > 0, the contact closed.
+            const S above = boost::math::float_next(h_s1);
+            const Step<S> r = step(law, yielded_at(law, h0, Regime::open, h_s1), above);
+            CHECK(r.c.regime == Regime::reloading);
+            CHECK(r.k > S(0));
+        }
+        SECTION("yielded: eq. (15) in closed form and in series, labelled by the direction of h")
+        {
+            // Label rule: h < h_prev unloading; h > h_prev reloading; h = h_prev keeps the label, except
+            // that plastic becomes unloading and open becomes reloading (a contact that has not moved).
+            const S h0 = S(3) * hy;
+            const S delta = law.delta_per_a0 * sqrt_rn(law.two_c2_R0 * h0);
+            struct Row {
+                Regime before;
+                Regime rose, stayed, fell;
+            };
+            const Row rows[] = {{Regime::plastic, Regime::reloading, Regime::unloading, Regime::unloading},
+                                {Regime::unloading, Regime::reloading, Regime::unloading, Regime::unloading},
+                                {Regime::reloading, Regime::reloading, Regime::reloading, Regime::unloading},
+                                {Regime::open, Regime::reloading, Regime::reloading, Regime::unloading}};
+            for (const double s_target : {0.5, 1 - 1e-6}) {  // closed form; series (x^2 ~ 2e-6)
+                const S h = h0 - S(s_target) * delta;
+                for (const Row& row : rows) {
+                    const std::pair<S, Regime> cases[] = {
+                        {h - delta / S(4), row.rose}, {h, row.stayed}, {h + (h0 - h) / S(2), row.fell}};
+                    for (const auto& [h_prev, label] : cases) {
+                        INFO("s = " << s_target << ", before " << regime_name(row.before) << ", h_prev - h = "
+                                    << to_double(h_prev - h));
+                        const ContactHistory<S> c0 = yielded_at(law, h0, row.before, h_prev);
+                        const Step<S> r = step(law, c0, h);
+                        const S s = (h0 - h) / (law.delta_per_a0 * c0.a0);  // eqs. (13)-(14)
+                        const S x = sqrt_rn((S(1) - s) * (S(1) + s));       // a / a0
+                        REQUIRE(unloading::closed_form(x) == (s_target == 0.5));
+                        CHECK(r.c.regime == label);
+                        CHECK(r.c.yielded);
+                        CHECK(r.c.opened == c0.opened);
+                        CHECK(r.c.h0 == h0);
+                        CHECK(r.c.a0 == c0.a0);
+                        CHECK(r.c.h_prev == h);
+                        // eq. (15): 2 p0 a0^2 g(x) - A a^(3/2), a = a0 x
+                        CHECK(r.f == unloading::force_repulsive(law.p.p0, c0.a0, x, s) + adhesion::force(A, c0.a0 * x));
+                        CHECK(r.k == S(2) * E * (c0.a0 * x));
+                    }
+                }
+            }
+        }
+    }
+    SECTION("hertz and plastic_linear models: one reversible branch each, whatever the history holds")
+    {
+        {
+            const ContactLaw<S> hz = law_of<S>(PairType::particle_particle, adh, AdhesionRadius::branch,
+                                               YieldRule::repulsive_force, ContactModel::hertz);
+            const ContactLaw<S> pl = law_of<S>(PairType::particle_particle, adh, AdhesionRadius::branch,
+                                               YieldRule::repulsive_force, ContactModel::plastic_linear);
+            const S hy = storakers::yield_overlap(hz.p.E_star, hz.p.c2, hz.p.sigma_y, hz.p.R0);
+            const ContactHistory<S> memory = yielded_at(hz, S(50) * hy, Regime::unloading, S(40) * hy);
+            for (const S& h : {-hy, S(0), hy / S(3), S(20) * hy}) {
+                INFO("h / h_y = " << to_double(h / hy));
+                const bool loaded = h > S(0);
+                Step<S> r = step(hz, memory, h);
+                CHECK(r.c.regime == (loaded ? Regime::elastic : Regime::separated));
+                CHECK(r.f == (loaded ? hz.hertz_c * h * sqrt_rn(h) + (adh ? adhesion::force(hz.A, sqrt_rn(hz.p.R0 * h)) : S(0))
+                                     : S(0)));
+                CHECK(r.k == (loaded ? S(2) * hz.p.E_star * sqrt_rn(hz.p.R0 * h) : S(0)));
+                CHECK(r.c.h0 == memory.h0);  // the memory is left alone
+                CHECK(r.c.yielded == memory.yielded);
+                r = step(pl, memory, h);
+                CHECK(r.c.regime == (loaded ? Regime::plastic : Regime::separated));
+                CHECK(r.f == (loaded ? pl.k * h + (adh ? adhesion::force(pl.A, sqrt_rn(pl.two_c2_R0 * h)) : S(0)) : S(0)));
+                CHECK(r.k == (loaded ? pl.k : S(0)));
+                CHECK(r.c.h0 == memory.h0);
+            }
+        }
+    }
 }

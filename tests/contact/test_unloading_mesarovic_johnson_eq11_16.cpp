@@ -4,7 +4,7 @@
 ///
 /// Error-bound convention: see tests/test_material.cpp (u = eps/2 per correctly rounded operation;
 /// pow is allowed 1 ulp = 2 u, the library atan2 bounds::atan2_u (2 u; 3 u for float128's libquadmath,
-/// tested below), Boost's incomplete beta 10 ulp = 20 u, which is Boost.Math's documented order for ibeta
+/// 16 u for Boost's mp50 atan2; measured, tested below), Boost's incomplete beta 10 ulp = 20 u, which is Boost.Math's documented order for ibeta
 /// with small parameters).
 ///
 /// On the branch the exact input is s = (h0 - h)/delta; x = a/a0 is rounded from it by x_of_s(): relative
@@ -94,8 +94,8 @@ TEMPLATE_LIST_TEST_CASE("the library atan2 is within bounds::atan2_u of atan2 at
     // The premise of bounds::g_u and bounds::I_u: theta() (the atan2 of S that it uses) within atan2_u<S>() u
     // of atan2 of the same inputs at 100 digits. Sample (fixed seed): 4000 branch pairs (x_of_s(s), s) and
     // 2000 arbitrary pairs in [0, 1]^2, each coordinate from two uniform doubles (more bits than one), plus
-    // the worst point of libquadmath's atan2q in 1e5 such draws (2.36 u, above the 2 u of 1 ulp), which
-    // was theta()'s float128 route before atan2_q1() (correctly rounded there now).
+    // the worst points of the measurement behind bounds::atan2_u: libquadmath's atan2q (float128; 2.36 and
+    // 2.38 u, above the 2 u of 1 ulp) and Boost's generic atan2 (mp50; 10.5 and 9.1 u).
     using S = TestType;
     const double k = bounds::atan2_u<S>();
     const Ref u = to_ref(eps<S>()) / 2;
@@ -126,6 +126,9 @@ TEMPLATE_LIST_TEST_CASE("the library atan2 is within bounds::atan2_u of atan2 at
         measure(x, draw());
     }
     measure(lit<S>("0.584592479284020694052514954819343984"), lit<S>("0.971442061582619262428949900314321116"));
+    measure(lit<S>("0.5142836718649274909453343535260109646828"), lit<S>("0.8576201401862759355399641663838388231323"));
+    measure(lit<S>("0.1979413018836214546216598477266286388694"), lit<S>("0.7144613071531737876139512525169211548572"));
+    measure(lit<S>("0.3197557927810016080010133989489820326314"), lit<S>("0.947499991020049118370049340077158754717"));
     INFO("worst " << worst << " u at x = " << str(wx) << ", s = " << str(ws) << "; allowance " << k << " u");
     CHECK(worst <= k);
     // pi/2 at (1, 0) is the correctly rounded pi/2 (bounds of the s = 0 end use u there)
@@ -210,25 +213,16 @@ TEMPLATE_LIST_TEST_CASE("eq (15) equals its closed form at 100 digits", "[unit]"
     }
 }
 
-TEMPLATE_LIST_TEST_CASE("force_closed is force, bit for bit, where the bracket takes its closed form", "[unit]", Scalars)
+TEMPLATE_LIST_TEST_CASE("g bracket takes its closed form for x^2 >= 1/16 and its series below, on the grid both", "[unit]", Scalars)
 {
-    // The chain kernel evaluates eq. (15) by force_repulsive_closed() (+ the adhesion term) for every contact
-    // with x^2 >= 1/16 and by force() otherwise: the same operations, so the same bits (no tolerance).
+    // The switch of g_bracket() (closed_form()): the grid of these tests reaches both sides of it
+    // (x^2 = 1/16 at s = sqrt(15)/4 = 0.968), so the bounds above are checked on both evaluations.
     using S = TestType;
-    const Branch<S> b;
     int closed = 0, series = 0;
     for (const char* s_text : s_grid) {
         const S s = lit<S>(s_text), x = unloading::x_of_s(s);
-        INFO("s = " << s_text);
-        if (!unloading::closed_form(x)) {
-            ++series;
-            continue;
-        }
-        ++closed;
-        CHECK(unloading::force_closed(b.p0, b.a0, b.A, x, s) == unloading::force(b.p0, b.a0, b.A, x, s));
-        CHECK(unloading::force_repulsive_closed(b.p0, b.a0, x, s) == unloading::force_repulsive(b.p0, b.a0, x, s));
+        ++(unloading::closed_form(x) ? closed : series);
     }
-    // the grid reaches both sides of the switch (x^2 = 1/16 at s = sqrt(15)/4 = 0.968)
     CHECK(closed > 0);
     CHECK(series > 0);
     CHECK(unloading::closed_form(S(1) / S(4)));

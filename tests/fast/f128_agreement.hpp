@@ -1,10 +1,10 @@
 #pragma once
 /// \file
-/// The oracle of the float128 arithmetic of src/shockchain/f128_arith.cpp: libgcc's own routines, which
+/// The oracle of the float128 arithmetic of src/shockchain/fast/f128_arith.cpp: libgcc's own routines, which
 /// the linker's `--wrap` keeps reachable as `__real___addtf3` and so on. Shared by
-/// tests/test_f128_arith.cpp and the fuzz target tests/fuzz/fuzz_limb_kernels.cpp.
+/// tests/fast/test_f128_arith.cpp and the fuzz target tests/fuzz/fuzz_limb_kernels.cpp.
 
-#include "shockchain/f128_arith.hpp"
+#include "shockchain/fast/f128_arith.hpp"
 
 #include <cstring>
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
-# The float128 arithmetic of the built binary is ours (src/shockchain/f128_arith.cpp, SHOCKCHAIN_FAST_F128):
+# The float128 arithmetic of the built binary is ours (src/shockchain/fast/f128_arith.cpp, SHOCKCHAIN_FAST_F128):
 # the linker's --wrap sends the compilers' calls of libgcc's __addtf3, __subtf3, __multf3 and the
 # comparisons to __wrap___*, which hand only the cases outside their fast path to libgcc. The results
-# are the same bits either way (tests/test_f128_arith.cpp), so no result can show whether the wrapping
+# are the same bits either way (tests/fast/test_f128_arith.cpp), so no result can show whether the wrapping
 # is in effect; this checks the machine code: the float128 contact law (update<..., float128>) calls
 # __wrap___multf3 and __wrap___addtf3, and no code outside the __wrap___ functions calls libgcc's
 # routines directly.

@@ -1,14 +1,14 @@
 /// \file
-/// src/shockchain/f128_arith.cpp: float128 addition, subtraction, multiplication and comparisons, which
+/// src/shockchain/fast/f128_arith.cpp: float128 addition, subtraction, multiplication and comparisons, which
 /// the linker puts in place of libgcc's (SHOCKCHAIN_FAST_F128). They must give libgcc's results bit for
-/// bit (tests/support/f128_agreement.hpp): on random operands whose exponents differ by 0-3 (exact
+/// bit (tests/fast/f128_agreement.hpp): on random operands whose exponents differ by 0-3 (exact
 /// alignment, cancellation), by up to 130 (the sticky bit, operands below half an ulp) and by anything;
 /// on operands of equal and of opposite magnitude; and on every pair of the edge cases of rounding and
 /// of the fast path's limits (zeros, subnormals, the smallest and largest normals, infinities, NaNs,
 /// ties); and on products that are exact ties (odd 57-bit significands: a product of 114 bits has
 /// exactly its last bit to drop), where round to nearest even decides. The fast path itself: the random sample must reach it, so the common case is not all
 /// delegated to libgcc.
-#include "support/f128_agreement.hpp"
+#include "fast/f128_agreement.hpp"
 
 #include <catch2/catch.hpp>
 

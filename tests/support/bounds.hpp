@@ -16,16 +16,31 @@
 
 namespace shockchain::test::bounds {
 
-/// Allowance for the atan2 of unloading::theta() (\f$\theta\f$), in units of u:
-/// 1 ulp = 2 u for double (atan_unit::atan2_unit(), within 0.91 ulp: tests/contact/test_atan_unit.cpp),
-/// long double (glibc) and mp50 (atan2_q1(), within \f$u(1+2^{-25})\f$);
-/// 3 u for float128: atan2_q1() is correctly rounded on its fast path (tests/test_scalar_math.cpp), but
-/// arguments outside it (a zero argument, exponents more than 40 apart, subnormals) fall back to
-/// libquadmath's atan2q, which is not within 1 ulp: 2.38 u worst against 100 digits in 3e5 random
-/// first-quadrant points, when it was theta()'s route for all arguments (verification/precision/atan2_sweep.cpp).
+/// Allowance for the atan2 of unloading::theta() (\f$\theta\f$), in units of u. theta() is the library atan2
+/// of each scalar; the allowances rest on measurement, since no library involved documents a bound. The
+/// measurement: the worst relative error against atan2 at 100 digits of the same inputs, over random
+/// first-quadrant points from fixed seeds (each coordinate from four uniform doubles, so every bit of
+/// the type is random): 1e5 each on the unloading branch (x = x_of_s(s)), arbitrary (x, s), and near the
+/// ends of the branch (1 - s or s log-uniform down to 1e-30); for mp50 2e4 + 6e4 of each (a throwaway
+/// program beside verification/precision/atan2_sweep.cpp, 2026-12-21, 2-core AMD EPYC, Debian 12, glibc 2.36,
+/// Boost 1.74):
+/// - double, glibc atan2: worst 0.99 u; allowance 1 ulp = 2 u;
+/// - long double, glibc atan2l: worst 1.07 u; allowance 1 ulp = 2 u;
+/// - float128, libquadmath atan2q (through Boost's float128): worst 2.38 u (the same 2.38 u as in 3e5
+///   points of the earlier atan2_sweep.cpp); allowance 3 u;
+/// - mp50, Boost's generic atan2 (the quotient y/x, then Newton steps on tan with Boost's sin and cos in
+///   the working precision, no guard digits): worst 8.1, 8.8 and 7.0 u in the three samples of 2e4, then
+///   9.1, 10.5 and 9.0 u in 6e4 more; the worst grows with the sample, so the allowance is 16 u (8 ulp), 1.5
+///   times the worst seen, not a derived bound. An atan2 evaluated in a wider type and rounded once would
+///   be within u(1 + tiny) and bring this back to 2 u.
 /// The premise is itself tested ("the library atan2 is within bounds::atan2_u",
-/// tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp, with atan2q's worst point found).
-template <class S> double atan2_u() { return std::is_same_v<S, float128> ? 3.0 : 2.0; }
+/// tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp, with the worst points above).
+template <class S> double atan2_u()
+{
+    if constexpr (std::is_same_v<S, mp50>) return 16.0;
+    else if constexpr (std::is_same_v<S, float128>) return 3.0;
+    else return 2.0;
+}
 
 /// Upper bound on the number of series terms summed before |term| <= eps sum (term ratio <= x^2).
 template <class S> double series_terms(const S& x)
