@@ -87,7 +87,12 @@ endforeach()
 add_test(NAME "cli: vectorised"
          COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/vectorised.sh $<TARGET_FILE:shockchain>
                  ${CMAKE_CXX_COMPILER_ID} "${CMAKE_BUILD_TYPE}")
-set_tests_properties("cli: vectorised" PROPERTIES LABELS "cli" SKIP_RETURN_CODE 77)
+# A compiler-output check: the --full tier of tests/run.sh (label full).
+set_tests_properties("cli: vectorised" PROPERTIES LABELS "cli;full" SKIP_RETURN_CODE 77)
+# The default build links with no --wrap (the fast backend's whole-binary float128 option is off).
+add_test(NAME "cli: no_wrap"
+         COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/no_wrap.sh $<TARGET_FILE:shockchain> "${SHOCKCHAIN_FAST_F128}")
+set_tests_properties("cli: no_wrap" PROPERTIES LABELS "cli")
 
 # Tests of the chain solver live in tests/chain/ (they may use shockchain_catch_test()).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/chain/CMakeLists.txt)
@@ -95,6 +100,9 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/chain/CMakeLists.txt)
 endif()
 # Tests of the fast backend (src/shockchain/fast/) against the reference live in tests/fast/.
 add_subdirectory(fast)
+
+# The installed package (tests/downstream/) and the Python module (tests/python/).
+include(${CMAKE_CURRENT_SOURCE_DIR}/library_tests.cmake)
 
 # `shockchain_tests`: every Catch test executable (the sanitizer tree of tests/run.sh builds this).
 get_property(_all_catch_tests GLOBAL PROPERTY SHOCKCHAIN_CATCH_TESTS)
