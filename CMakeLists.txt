@@ -111,9 +111,11 @@ if(SHOCKCHAIN_FAST_F128)
   target_compile_definitions(shockchain_core INTERFACE SHOCKCHAIN_FAST_F128)  # for the tests and benchmarks
 endif()
 
-# Compiled support: scene files, I/O, and the run driver compiled once per scalar type (explicit
-# instantiation, one translation unit each, `extern template` in simulate.hpp).
-add_library(shockchain_lib STATIC
+# Compiled support: scene files, I/O, the JSON files of a run, and the run driver compiled once per scalar
+# type (explicit instantiation, one translation unit each, `extern template` in simulate.hpp). Compiled
+# once, position-independent, into shockchain_lib (the command, the tests) and into the installed
+# shockchain::scene (src/shockchain/cmake/install.cmake; the Python module links it).
+add_library(shockchain_objects OBJECT
   src/shockchain/scene.cpp
   src/shockchain/io.cpp
   src/shockchain/history_csv.cpp
@@ -122,8 +124,11 @@ add_library(shockchain_lib STATIC
   src/shockchain/instantiate_long_double.cpp
   src/shockchain/instantiate_float128.cpp
   src/shockchain/instantiate_mp50.cpp)
-target_link_libraries(shockchain_lib PUBLIC shockchain_core tomlplusplus::tomlplusplus PRIVATE shockchain_warnings)
-add_dependencies(shockchain_lib shockchain_version)  # run_output.cpp writes the version
+set_target_properties(shockchain_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(shockchain_objects PUBLIC shockchain_core tomlplusplus::tomlplusplus PRIVATE shockchain_warnings)
+add_dependencies(shockchain_objects shockchain_version)  # run_output.cpp writes the version
+add_library(shockchain_lib STATIC $<TARGET_OBJECTS:shockchain_objects>)
+target_link_libraries(shockchain_lib PUBLIC shockchain_core tomlplusplus::tomlplusplus)
 
 add_executable(shockchain
   src/cli/main.cpp

@@ -4,7 +4,7 @@
 ///
 /// Error-bound convention: see tests/test_material.cpp (u = eps/2 per correctly rounded operation;
 /// pow is allowed 1 ulp = 2 u, the library atan2 bounds::atan2_u (2 u; 3 u for float128's libquadmath,
-/// 16 u for Boost's mp50 atan2; measured, tested below), Boost's incomplete beta 10 ulp = 20 u, which is Boost.Math's documented order for ibeta
+/// measured; tested below), Boost's incomplete beta 10 ulp = 20 u, which is Boost.Math's documented order for ibeta
 /// with small parameters).
 ///
 /// On the branch the exact input is s = (h0 - h)/delta; x = a/a0 is rounded from it by x_of_s(): relative
@@ -95,7 +95,8 @@ TEMPLATE_LIST_TEST_CASE("the library atan2 is within bounds::atan2_u of atan2 at
     // of atan2 of the same inputs at 100 digits. Sample (fixed seed): 4000 branch pairs (x_of_s(s), s) and
     // 2000 arbitrary pairs in [0, 1]^2, each coordinate from two uniform doubles (more bits than one), plus
     // the worst points of the measurement behind bounds::atan2_u: libquadmath's atan2q (float128; 2.36 and
-    // 2.38 u, above the 2 u of 1 ulp) and Boost's generic atan2 (mp50; 10.5 and 9.1 u).
+    // 2.38 u, above the 2 u of 1 ulp) and Boost's generic atan2 at mp50's own precision (10.5 and 9.1 u,
+    // which theta() avoids by a wider type).
     using S = TestType;
     const double k = bounds::atan2_u<S>();
     const Ref u = to_ref(eps<S>()) / 2;

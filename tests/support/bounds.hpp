@@ -28,17 +28,16 @@ namespace shockchain::test::bounds {
 /// - long double, glibc atan2l: worst 1.07 u; allowance 1 ulp = 2 u;
 /// - float128, libquadmath atan2q (through Boost's float128): worst 2.38 u (the same 2.38 u as in 3e5
 ///   points of the earlier atan2_sweep.cpp); allowance 3 u;
-/// - mp50, Boost's generic atan2 (the quotient y/x, then Newton steps on tan with Boost's sin and cos in
-///   the working precision, no guard digits): worst 8.1, 8.8 and 7.0 u in the three samples of 2e4, then
-///   9.1, 10.5 and 9.0 u in 6e4 more; the worst grows with the sample, so the allowance is 16 u (8 ulp), 1.5
-///   times the worst seen, not a derived bound. An atan2 evaluated in a wider type and rounded once would
-///   be within u(1 + tiny) and bring this back to 2 u.
+/// - mp50: theta() evaluates Boost's generic atan2 (the quotient y/x, then Newton steps on tan with Boost's
+///   sin and cos, no guard digits) in a type with 32 more bits and rounds once. That generic atan2 was
+///   measured at mp50's own precision at up to 10.5 u (9.1, 10.5 and 9.0 u in three samples of 6e4); in
+///   the wider type an error of even 2^10 of its units is 2^-22 of mp50's u, so theta() is within
+///   u (1 + 2^-21) after the one rounding: allowance 1 ulp = 2 u, derived.
 /// The premise is itself tested ("the library atan2 is within bounds::atan2_u",
 /// tests/contact/test_unloading_mesarovic_johnson_eq11_16.cpp, with the worst points above).
 template <class S> double atan2_u()
 {
-    if constexpr (std::is_same_v<S, mp50>) return 16.0;
-    else if constexpr (std::is_same_v<S, float128>) return 3.0;
+    if constexpr (std::is_same_v<S, float128>) return 3.0;
     else return 2.0;
 }
 

@@ -35,14 +35,7 @@ add_library(shockchain::shockchain ALIAS shockchain_export)
 # shockchain::scene: Scene (TOML scene files, the key schema), scene_law(), the I/O helpers, and the
 # explicit instantiations of the run driver where the tree has them (src/shockchain/instantiate_*.cpp,
 # declared `extern template` by simulate.hpp). Position-independent: the Python module links it.
-file(GLOB _shockchain_instantiations ${PROJECT_SOURCE_DIR}/src/shockchain/instantiate_*.cpp)
-add_library(shockchain_scene_export STATIC
-  ${PROJECT_SOURCE_DIR}/src/shockchain/scene.cpp
-  ${PROJECT_SOURCE_DIR}/src/shockchain/io.cpp
-  ${PROJECT_SOURCE_DIR}/src/shockchain/history_csv.cpp
-  ${PROJECT_SOURCE_DIR}/src/shockchain/run_output.cpp
-  ${_shockchain_instantiations})
-add_dependencies(shockchain_scene_export shockchain_version)
+add_library(shockchain_scene_export STATIC $<TARGET_OBJECTS:shockchain_objects>)
 set_target_properties(shockchain_scene_export PROPERTIES EXPORT_NAME scene OUTPUT_NAME shockchain_scene
                                                          POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(shockchain_scene_export PUBLIC shockchain_export

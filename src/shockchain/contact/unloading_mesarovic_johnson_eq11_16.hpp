@@ -54,16 +54,24 @@ template <class S> S contact_radius(const S& h0, const S& a0, const S& p0, const
     return a0 * x_of_s(s_of_h(h0, recoverable_indentation(p0, a0, E_star), h));
 }
 
-/// \f$\theta = \arcsin(a/a_0)\f$ from \f$x = a/a_0\f$ and \f$s = \sqrt{1-x^2}\f$, as \f$\operatorname{atan2}(x, s)\f$
-/// (the library's: `std::atan2` for double and long double, Boost's for float128 and mp50).
+/// \f$\theta = \arcsin(a/a_0)\f$ from \f$x = a/a_0\f$ and \f$s = \sqrt{1-x^2}\f$, as \f$\operatorname{atan2}(x, s)\f$:
+/// the library's (`std::atan2` for double and long double, Boost's for float128). For mp50, Boost's
+/// generic atan2 is not within a few units of its last place (tests/support/bounds.hpp measured 10.5 u),
+/// so it is evaluated in a cpp_bin_float with 32 more bits and rounded once to mp50: an error of even
+/// \f$2^{10}\f$ units of the wider type is \f$2^{-22}\f$ of mp50's, so the result is within \f$u(1 + 2^{-21})\f$.
 /// On the branch \f$s = (h_0-h)/\delta\f$ is the primary quantity and \f$x\f$ is rounded from it by
 /// x_of_s(). \f$\arcsin x\f$ would amplify that rounding by \f$x/s\f$ as \f$h \to h_0\f$ (a relative force
 /// error up to \f$\sqrt{\epsilon}\f$ at the start of unloading); atan2 is well conditioned in both arguments.
 /// Requires \f$x, s \ge 0\f$ (first quadrant), as on the branch.
 template <class S> S theta(const S& x, const S& s)
 {
-    using std::atan2;
-    return atan2(x, s);
+    if constexpr (std::is_same_v<S, mp50>) {
+        using Wide = mp::number<mp::cpp_bin_float<std::numeric_limits<S>::digits + 32, mp::digit_base_2>, mp::et_off>;
+        return S(atan2(Wide(x), Wide(s)));
+    } else {
+        using std::atan2;
+        return atan2(x, s);
+    }
 }
 
 /// Whether g_bracket() takes its closed form at \p x (\f$x^2 \ge 1/16\f$) rather than its series.
