@@ -100,6 +100,8 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/chain/CMakeLists.txt)
 endif()
 # Tests of the fast backend (src/shockchain/fast/) against the reference live in tests/fast/.
 add_subdirectory(fast)
+# Tests of the events integrator (src/shockchain/events/) live in tests/events/.
+add_subdirectory(events)
 
 # The installed package (tests/downstream/) and the Python module (tests/python/).
 include(${CMAKE_CURRENT_SOURCE_DIR}/library_tests.cmake)

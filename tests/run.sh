@@ -10,8 +10,9 @@
 #        (tests/fuzz/corpus/, no random seeds), the generated-pages check.
 #   ./tests/run.sh --full   what .ci/run calls: the quick tier, then
 #     4. the Doxygen documentation (target docs; any warning fails);
-#     5. ctest -L 'full|slow': the compiler-output checks (tests/cli/vectorised.sh), the longer
-#        verification checks and the installed-package test;
+#     5. ctest -L 'full|slow' -LE manual: the compiler-output checks (tests/cli/vectorised.sh), the
+#        longer verification checks and the installed-package test (label manual: studies of tens of
+#        minutes, by hand only);
 #     6. build-asan/: RelWithDebInfo, clang++, -DSHOCKCHAIN_SANITIZE=ON (AddressSanitizer and
 #        UndefinedBehaviorSanitizer, every finding fatal): the Catch test executables and the fuzz
 #        replays under the sanitizers;
@@ -49,7 +50,7 @@ if [ "$full" = 1 ]; then
   stamp "build/: docs (Doxygen, warnings are errors)"
   cmake --build build --target docs
   stamp "build/: ctest -L 'full|slow' (compiler-output checks, the long verification and package tests)"
-  ctest --test-dir build --output-on-failure -j "$jobs" -L 'full|slow'
+  ctest --test-dir build --output-on-failure -j "$jobs" -L 'full|slow' -LE manual
 
 
   stamp "build-asan/: configure (RelWithDebInfo, clang++, sanitizers)"

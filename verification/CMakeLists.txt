@@ -62,3 +62,6 @@ add_test(NAME "docs: generated pages are current"
          COMMAND ${CMAKE_COMMAND} -E env PYTHON3=/usr/bin/python3
                  bash ${PROJECT_SOURCE_DIR}/docs/generate.sh --check $<TARGET_FILE:shockchain>)
 set_tests_properties("docs: generated pages are current" PROPERTIES LABELS "docs" TIMEOUT 600)
+
+# Events integrator: converged reference solutions (verification/events/, docs/events.md).
+add_subdirectory(events)

@@ -1,0 +1,306 @@
+#pragma once
+/// \file
+/// The chain of chain.hpp as a hybrid dynamical system: a continuous state (displacements and velocities
+/// of the particles and the hammer) and, per contact, a discrete mode with the frozen memory \f$(h_0, a_0)\f$
+/// of the elastoplastic law of section 3 of \cite shoaib2011. Inside a mode the contact force is a smooth
+/// (analytic for \f$h > 0\f$) function of the overlap alone; every change of regime is the zero of a smooth
+/// switching function along the trajectory (docs/events.md):
+///
+/// | mode       | force                                  | leaves when (switching function \f$> 0\f$)      | to        |
+/// |------------|----------------------------------------|--------------------------------------------------|-----------|
+/// | separated  | 0                                      | \f$h\f$                                           | elastic (plastic if \f$h_y = 0\f$) |
+/// | elastic    | eq. (3) (+ adhesion, \f$a = \sqrt{\beta R_0 h}\f$) | \f$-h\f$ ; \f$h - h_y\f$             | separated ; plastic |
+/// | plastic    | eq. (8) \f$kh\f$ (+ adhesion, \f$a\f$ of eq. (9)) | \f$-\dot h\f$                        | unloading, \f$(h_0, a_0)\f$ fixed there |
+/// | unloading  | eq. (15), \f$a\f$ from eqs. (13)-(14)   | \f$h - h_0\f$ ; \f$h_{open} - h\f$ (\f$s - 1\f$)  | plastic ; open |
+/// | open       | 0                                      | \f$h - h_{open}\f$                                | unloading (reloading) |
+///
+/// On the plastic branch \f$h_0 = h\f$ moves with \f$h\f$ (update() raises it at every evaluation), so the
+/// mode needs no memory there: its force is \f$kh\f$ (+ adhesion with \f$a = \sqrt{2c^2R_0h}\f$), and
+/// \f$(h_0, a_0)\f$ are fixed at the root of \f$\dot h\f$. "Reloading" is the unloading branch travelled with
+/// \f$\dot h > 0\f$ (the same curve, eq. (15)); it is one mode, labelled by the sign of \f$\dot h\f$ on output.
+///
+/// The per-mode forces call the law's own functions (hertz::, storakers::, unloading::, adhesion::); at the
+/// same overlap and history they equal update() (tests/events/test_hybrid_chain.cpp).
+
+#include "shockchain/chain.hpp"
+#include "shockchain/contact/regime.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shockchain::events {
+
+/// Discrete mode of one contact of the hybrid system.
+enum class Mode : std::uint8_t {
+    separated,  ///< virgin, not touching: no force
+    elastic,    ///< virgin, Hertz eq. (3) (+ adhesion)
+    plastic,    ///< Storåkers eq. (8) (+ adhesion), \f$h_0 = h\f$ rising
+    unloading,  ///< eq. (15) below the frozen \f$(h_0, a_0)\f$; also reloading along it
+    open,       ///< yielded and opened (\f$a = 0\f$): no force, \f$(h_0, a_0)\f$ kept
+};
+
+/// Mode and frozen memory of one contact.
+template <class S> struct ContactMode {
+    Mode mode = Mode::separated;
+    S h0 = S(0);          ///< overlap at the end of plastic loading [m] (unloading, open)
+    S a0 = S(0);          ///< contact radius there, eq. (9) [m]
+    bool opened = false;  ///< the contact has opened at least once (ContactHistory::opened)
+};
+
+/// \f$\delta = 2p_0a_0/E^*\f$ of eq. (14), the full recoverable indentation of a frozen branch [m].
+template <class S> S branch_delta(const ContactLaw<S>& law, const ContactMode<S>& c) { return law.delta_per_a0 * c.a0; }
+
+/// Opening overlap \f$h_{open} = h_0 - \delta\f$ of eqs. (13)-(14) [m].
+template <class S> S opening_overlap(const ContactLaw<S>& law, const ContactMode<S>& c)
+{
+    return c.h0 - branch_delta(law, c);
+}
+
+/// Eq. (3) (+ the adhesion term with the elastic-branch radius, docs/ambiguities.md A2), 0 for \f$h \le 0\f$.
+template <class S> S elastic_force(const ContactLaw<S>& law, const S& h)
+{
+    if (!(h > S(0))) return S(0);
+    S F = hertz::force(law.p.E_star, law.p.R0, h);
+    if (law.p.adhesion) F += adhesion::force(law.A, hertz::contact_radius(law.beta_el_R0, h));
+    return F;
+}
+
+/// Eq. (8) \f$kh\f$ (+ the adhesion term with \f$a\f$ of eq. (9)), 0 for \f$h \le 0\f$.
+template <class S> S plastic_force(const ContactLaw<S>& law, const S& h)
+{
+    if (!(h > S(0))) return S(0);
+    S F = law.k * h;
+    if (law.p.adhesion) F += adhesion::force(law.A, storakers::contact_radius(law.p.c2, law.p.R0, h));
+    return F;
+}
+
+/// Eq. (15) on the frozen branch \f$(h_0, a_0)\f$, with \f$s = (h_0 - h)/\delta\f$ and \f$x = a/a_0 = \sqrt{1-s^2}\f$
+/// (eqs. (13)-(14)); 0 for \f$s \ge 1\f$ (opened).
+///
+/// Beyond \f$h_0\f$ (\f$s < 0\f$, reached only by the stages of a step that straddles the unloading ->
+/// plastic switch) the force is the analytic continuation of eq. (15) in \f$s\f$: with
+/// \f$g(s) = \arccos s - s\sqrt{1-s^2}\f$ the bracket of eq. (15), \f$g(-s) = \pi - g(s)\f$, so
+/// \f$F^{rep}(-s) = 2\pi p_0a_0^2 - F^{rep}(s)\f$ and the adhesion term is even in \f$s\f$. The force is
+/// then smooth across the switch, as a high-order step needs.
+template <class S> S unloading_force(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h)
+{
+    const S s = (c.h0 - h) / branch_delta(law, c);
+    if (!(s < S(1))) return S(0);
+    const S& p0 = law.p.p0;
+    if (!(s < S(0))) {
+        const S x = unloading::x_of_s(s);
+        return law.p.adhesion ? unloading::force(p0, c.a0, law.A, x, s) : unloading::force_repulsive(p0, c.a0, x, s);
+    }
+    const S sm = s < S(-1) ? S(1) : -s;  // |s|, held at 1 far outside the branch (never on a trajectory)
+    const S x = unloading::x_of_s(sm);
+    S F = S(2) * pi<S>() * p0 * c.a0 * c.a0 - unloading::force_repulsive(p0, c.a0, x, sm);
+    if (law.p.adhesion) F += adhesion::force(law.A, c.a0 * x);
+    return F;
+}
+
+/// The contact force of mode \p c at overlap \p h [N], compression positive.
+template <class S> S mode_force(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h)
+{
+    switch (c.mode) {
+    case Mode::separated:
+    case Mode::open: return S(0);
+    case Mode::elastic: return elastic_force(law, h);
+    case Mode::plastic: return plastic_force(law, h);
+    case Mode::unloading: return unloading_force(law, c, h);
+    }
+    return S(0);
+}
+
+/// Repulsive tangent stiffness \f$dF^{rep}/dh\f$ of mode \p c at \p h [N/m] (the linearised chain of
+/// stability_exact.hpp): \f$2E^*a\f$ elastic and unloading, \f$k\f$ plastic (eq. (10)), 0 separated and open.
+template <class S> S mode_stiffness_repulsive(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h)
+{
+    switch (c.mode) {
+    case Mode::separated:
+    case Mode::open: return S(0);
+    case Mode::elastic: return h > S(0) ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
+    case Mode::plastic: return h > S(0) ? law.k : S(0);
+    case Mode::unloading: {
+        const S s = (c.h0 - h) / branch_delta(law, c);
+        if (!(s < S(1))) return S(0);
+        const S sm = s < S(0) ? (s < S(-1) ? S(1) : -s) : s;
+        return unloading::stiffness_repulsive(law.p.E_star, c.a0 * unloading::x_of_s(sm));
+    }
+    }
+    return S(0);
+}
+
+/// What a switching function is (docs/events.md): its value is \f$g = \sigma\,(q - q_c)\f$ with
+/// \f$q = h\f$ or \f$q = \dot h\f$, and the mode is left where \f$g\f$ turns positive.
+enum class Guard : std::uint8_t {
+    none,
+    h_positive,        ///< separated -> elastic/plastic: \f$g = h\f$
+    h_negative,        ///< elastic (or reversible plastic) -> separated: \f$g = -h\f$
+    h_yield,           ///< elastic -> plastic: \f$g = h - h_y\f$
+    hdot_negative,     ///< plastic -> unloading: \f$g = -\dot h\f$
+    h_above_h0,        ///< unloading -> plastic: \f$g = h - h_0\f$
+    h_below_open,      ///< unloading -> open: \f$g = h_{open} - h\f$ (\f$s = 1\f$, \f$a = 0\f$)
+    h_above_open,      ///< open -> unloading: \f$g = h - h_{open}\f$
+};
+
+/// The (at most two) guards of mode \p c for the law \p law.
+template <class S> std::pair<Guard, Guard> guards(const ContactLaw<S>& law, const ContactMode<S>& c)
+{
+    const ContactModel model = law.p.model;
+    switch (c.mode) {
+    case Mode::separated: return {Guard::h_positive, Guard::none};
+    case Mode::elastic:
+        return {Guard::h_negative, model == ContactModel::elastoplastic ? Guard::h_yield : Guard::none};
+    case Mode::plastic:
+        return {model == ContactModel::plastic_linear ? Guard::h_negative : Guard::hdot_negative, Guard::none};
+    case Mode::unloading: return {Guard::h_above_h0, Guard::h_below_open};
+    case Mode::open: return {Guard::h_above_open, Guard::none};
+    }
+    return {Guard::none, Guard::none};
+}
+
+/// Value of the switching function \p g [m or m/s] at overlap \p h and overlap rate \p hdot.
+template <class S> S guard_value(Guard g, const ContactLaw<S>& law, const ContactMode<S>& c, const S& h, const S& hdot)
+{
+    switch (g) {
+    case Guard::none: return S(-1);
+    case Guard::h_positive: return h;
+    case Guard::h_negative: return -h;
+    case Guard::h_yield: return h - law.h_y;
+    case Guard::hdot_negative: return -hdot;
+    case Guard::h_above_h0: return h - c.h0;
+    case Guard::h_below_open: return opening_overlap(law, c) - h;
+    case Guard::h_above_open: return h - opening_overlap(law, c);
+    }
+    return S(-1);
+}
+
+/// Sign \f$\sigma\f$ of the switching function \f$g = \sigma(q - q_c)\f$ of guard \p g.
+inline int guard_sign(Guard g)
+{
+    return (g == Guard::h_negative || g == Guard::hdot_negative || g == Guard::h_below_open) ? -1 : 1;
+}
+
+/// Whether crossing guard \p g changes the force as a function of \f$h\f$ or the memory. Touch and
+/// separation do not (the elastic force is 0 for \f$h \le 0\f$, as separated), nor do opening and
+/// re-contact (eq. (15) is 0 at \f$s \ge 1\f$, as open): they are located for the smoothness of the
+/// right-hand side only, so an excursion across them and back inside one step changes no force.
+inline bool guard_changes_law(Guard g)
+{
+    return g == Guard::h_yield || g == Guard::hdot_negative || g == Guard::h_above_h0;
+}
+
+/// Whether guard \p g measures the overlap rate (its scale is a velocity, not a length).
+inline bool guard_on_rate(Guard g) { return g == Guard::hdot_negative; }
+
+/// The mode entered when guard \p g of \p c fires at overlap \p h (the state at the root).
+template <class S> ContactMode<S> switch_mode(Guard g, const ContactLaw<S>& law, ContactMode<S> c, const S& h)
+{
+    switch (g) {
+    case Guard::none: break;
+    case Guard::h_positive:
+        c.mode = law.p.model == ContactModel::plastic_linear || (law.p.model == ContactModel::elastoplastic && !(law.h_y > S(0)))
+                     ? Mode::plastic
+                     : Mode::elastic;
+        break;
+    case Guard::h_negative: c.mode = Mode::separated; break;
+    case Guard::h_yield: c.mode = Mode::plastic; break;
+    case Guard::hdot_negative:  // the end of plastic loading fixes the branch: h0 = h, a0 by eq. (9)
+        c.mode = Mode::unloading;
+        c.h0 = h;
+        c.a0 = storakers::contact_radius(law.p.c2, law.p.R0, h);
+        break;
+    case Guard::h_above_h0: c.mode = Mode::plastic; break;
+    case Guard::h_below_open:
+        c.mode = Mode::open;
+        c.opened = true;
+        break;
+    case Guard::h_above_open: c.mode = Mode::unloading; break;
+    }
+    return c;
+}
+
+/// Name of a guard (event logs, docs).
+inline std::string guard_name(Guard g)
+{
+    switch (g) {
+    case Guard::none: return "none";
+    case Guard::h_positive: return "touch";
+    case Guard::h_negative: return "separate";
+    case Guard::h_yield: return "yield";
+    case Guard::hdot_negative: return "unload";
+    case Guard::h_above_h0: return "replastify";
+    case Guard::h_below_open: return "open";
+    case Guard::h_above_open: return "recontact";
+    }
+    return "?";
+}
+
+/// The mode of a contact whose law history is \p hist at overlap \p h and rate \p hdot (e.g. a
+/// ChainState handed over mid-run; at t = 0 every history is virgin). A contact exactly touching
+/// and closing (\f$h = 0\f$, \f$\dot h > 0\f$) is taken as engaged: the root of \f$h\f$ is at the start.
+template <class S> ContactMode<S> mode_from_history(const ContactLaw<S>& law, const ContactHistory<S>& hist, const S& h, const S& hdot)
+{
+    ContactMode<S> c;
+    c.opened = hist.opened;
+    const bool engaged = h > S(0) || (h == S(0) && hdot > S(0));
+    if (law.p.model == ContactModel::hertz) {
+        c.mode = engaged ? Mode::elastic : Mode::separated;
+        return c;
+    }
+    if (law.p.model == ContactModel::plastic_linear) {
+        c.mode = engaged ? Mode::plastic : Mode::separated;
+        return c;
+    }
+    if (!hist.yielded) {
+        if (!engaged) c.mode = Mode::separated;
+        else c.mode = (h < law.h_y || (h == law.h_y && !(hdot > S(0)))) && law.h_y > S(0) ? Mode::elastic : Mode::plastic;
+        return c;
+    }
+    c.h0 = hist.h0;
+    c.a0 = hist.a0;
+    if (h > hist.h0 || (h == hist.h0 && hdot > S(0))) c.mode = Mode::plastic;
+    else if (h == hist.h0 && hist.regime == Regime::plastic && !(hdot < S(0))) c.mode = Mode::plastic;
+    else if (h > opening_overlap(law, c)) c.mode = Mode::unloading;
+    else c.mode = Mode::open;
+    return c;
+}
+
+/// The law history (ContactHistory, as update() would hold it after an evaluation at \p h) of a contact
+/// in mode \p c at overlap \p h and rate \p hdot: for the observers (CSV regimes, energy ledger).
+template <class S> ContactHistory<S> history_of(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h, const S& hdot)
+{
+    ContactHistory<S> hist;
+    hist.opened = c.opened;
+    hist.h_prev = h;
+    switch (c.mode) {
+    case Mode::separated: hist.regime = Regime::separated; break;
+    case Mode::elastic: hist.regime = h > S(0) ? Regime::elastic : Regime::separated; break;
+    case Mode::plastic:
+        if (law.p.model == ContactModel::plastic_linear) {
+            hist.regime = h > S(0) ? Regime::plastic : Regime::separated;
+        } else {
+            hist.regime = Regime::plastic;
+            hist.yielded = true;
+            hist.h0 = h;
+            hist.a0 = storakers::contact_radius(law.p.c2, law.p.R0, h);
+        }
+        break;
+    case Mode::unloading:
+        hist.regime = hdot > S(0) ? Regime::reloading : Regime::unloading;
+        hist.yielded = true;
+        hist.h0 = c.h0;
+        hist.a0 = c.a0;
+        break;
+    case Mode::open:
+        hist.regime = Regime::open;
+        hist.yielded = true;
+        hist.h0 = c.h0;
+        hist.a0 = c.a0;
+        break;
+    }
+    return hist;
+}
+
+} // namespace shockchain::events

@@ -1,0 +1,249 @@
+/// \file
+/// src/shockchain/events/integrate_events.hpp and gsl_events.hpp: the events integrator against closed
+/// forms (Hertz pair impact; elastoplastic restitution from the law's energies), in double and mp50, and
+/// the Odeint and GSL implementations of the same hybrid system against each other on the paper scene.
+///
+/// Error bounds. The step-size control keeps each step's local error in every component of the scaled
+/// state below rel_tol (displacements in units of L = V T, velocities of V; V the largest initial speed,
+/// T = sqrt(m/k)). Local errors of N steps add to at most N rel_tol when the flow does not amplify perturbations, which
+/// holds for the two-body impacts below (a perturbation of a one-degree-of-freedom conservative
+/// oscillator over half a period stays of its size: the Hertz contact time depends on the energy as
+/// E^{-1/10}); hence |delta u| <= N rel_tol L and |delta v| <= N rel_tol V. A time located on a switching
+/// function h = 0 crossed at speed |hdot| errs by |delta h| / |hdot|. Each bound is stated where it is used.
+#include "events_paths.hpp"
+
+#include "shockchain/events/gsl_events.hpp"
+#include "shockchain/events/integrate_events.hpp"
+#include "shockchain/scene.hpp"
+#include "shockchain/simulate.hpp"
+
+#include <boost/math/special_functions/beta.hpp>
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace shockchain;
+using namespace shockchain::events;
+
+namespace {
+
+template <class S> RunSetup<S> pair_setup(const std::string& model, const std::string& v)
+{
+    Scene sc;
+    const std::vector<std::string> sets{"chain.count=2", "hammer.enabled=false", "wall.enabled=false", "adhesion.enabled=false",
+                                        "contact.model=" + model, "chain.first_velocity_m_per_s=" + v};
+    for (const std::string& s : sets) sc.set(s);
+    return make_setup<S>(sc);
+}
+
+/// The events of one contact, in order.
+template <class S> std::vector<Guard> guards_of(const std::vector<EventRecord<S>>& log, int contact)
+{
+    std::vector<Guard> g;
+    for (const auto& e : log)
+        if (e.contact == contact) g.push_back(e.guard);
+    return g;
+}
+
+/// Hertz pair: the contact time \f$t_c = 2 (h_{max}/v) \int_0^1 dx/\sqrt{1 - x^{5/2}} = \tfrac45 (h_{max}/v) B(\tfrac25, \tfrac12)\f$ with
+/// \f$h_{max} = (15 m^* v^2 / (16 E^* \sqrt{R_0}))^{2/5}\f$, \f$m^* = m/2\f$, from the energy integral of
+/// eq. (3): \f$\tfrac12 m^*\dot h^2 + \tfrac{8}{15}E^*\sqrt{R_0}h^{5/2} = \tfrac12 m^* v^2\f$.
+template <class S> void check_hertz_pair(const S& tol)
+{
+    using std::abs;
+    using std::pow;
+    using std::sqrt;
+    const RunSetup<S> r = pair_setup<S>("hertz", "10");
+    const auto& md = r.model;
+    const S v = r.v_first, mstar = md.m / S(2);
+    const S hmax = pow(S(15) * mstar * v * v / (S(16) * md.pp.p.E_star * sqrt(md.pp.p.R0)), S(2) / S(5));
+    // int_0^1 dx / sqrt(1 - x^{5/2}) = (2/5) B(2/5, 1/2) (substitute u = x^{5/2}).
+    const S I = S(2) / S(5) * boost::math::beta(S(2) / S(5), S(1) / S(2));
+    const S tc = S(2) * hmax / v * I;
+
+    EventsState<S> st = initial_events_state(md, r.v0, r.v_first);
+    std::vector<EventRecord<S>> log;
+    EventsOptions<S> opt;
+    opt.log = &log;
+    const EventsStats<S> stats = integrate_events(md, st, tc * S(3) / S(2), tol, S(0), [](const S&, const EventsState<S>&) {}, opt);
+    // Touch is the initial mode (h = 0 closing at t = 0); the one event is the separation.
+    REQUIRE(guards_of(log, 1) == std::vector<Guard>{Guard::h_negative});
+    const S T = sqrt(md.m / md.pp.k);
+    const S N = S(stats.steps_accepted);
+    CAPTURE(stats.steps_accepted, to_double((log[0].t - tc) / (N * tol * T)));
+    // |delta h| <= 2 N tol L (two displacements), crossed at |hdot| = v = V: |delta t| <= 2 N tol T, plus the
+    // root resolution T tol / 1000 and the rounding of the closed form (Boost's beta: within 100 eps).
+    REQUIRE(abs(log[0].t - tc) <= S(2) * N * tol * T + T * tol / S(1000) + S(100) * eps<S>() * tc);
+    // Equal masses, elastic: the velocities are exchanged; |delta v| <= N tol V each.
+    REQUIRE(abs(st.v[0]) <= N * tol * v);
+    REQUIRE(abs(st.v[1] - v) <= N * tol * v);
+}
+
+} // namespace
+
+TEST_CASE("Hertz pair: separation at the closed-form contact time, velocities exchanged (double)", "[property]")
+{
+    check_hertz_pair<double>(1e-10);
+}
+
+TEST_CASE("Hertz pair in mp50 at tolerance 1e-30: the same closed forms to 1e-30", "[precision]")
+{
+    check_hertz_pair<mp50>(mp50("1e-30"));
+}
+
+TEST_CASE("elastoplastic pair: restitution equals the law's recoverable energy over the impact energy", "[property]")
+{
+    using std::abs;
+    using std::sqrt;
+    // Restitution (docs/VERIFICATION.md, verification/analytic/restitution.py): loading work
+    // W(h0) = 2/5 k h_y^2 + k (h0^2 - h_y^2)/2 = 1/2 m* v^2 gives h0; a0 by eq. (9); elastic unloading along
+    // eqs. (14)-(15) returns U = 8 p0^2 a0^3 / (3 E*); e = sqrt(U / (1/2 m* v^2)).
+    for (const char* vs : {"5", "10"}) {  // above the yield speed, 1.55 m/s (restitution.py)
+        const RunSetup<double> r = pair_setup<double>("elastoplastic", vs);
+        const auto& md = r.model;
+        const ContactLaw<double>& L = md.pp;
+        const double v = r.v_first, ke = md.m / 4 * v * v;
+        const double h0 = sqrt(L.h_y * L.h_y + 2 * (ke - 0.4 * L.k * L.h_y * L.h_y) / L.k);
+        const double a0 = sqrt(2 * L.p.c2 * L.p.R0 * h0);
+        const double e_th = sqrt(8 * L.p.p0 * L.p.p0 * a0 * a0 * a0 / (3 * L.p.E_star) / ke);
+        EventsState<double> st = initial_events_state(md, r.v0, r.v_first);
+        std::vector<EventRecord<double>> log;
+        EventsOptions<double> opt;
+        opt.log = &log;
+        const double tol = 1e-11;
+        const auto stats = integrate_events(md, st, 2e-6, tol, 0.0, [](double, const EventsState<double>&) {}, opt);
+        REQUIRE(guards_of(log, 1) == std::vector<Guard>{Guard::h_yield, Guard::hdot_negative, Guard::h_below_open});
+        const double T = std::sqrt(md.m / L.k), N = double(stats.steps_accepted);
+        // h0 of the located unload event against the energy balance: |delta h| <= 2 N tol L.
+        REQUIRE(std::abs(log[1].h - h0) <= 2 * N * tol * v * T);
+        const double e = (st.v[1] - st.v[0]) / v;
+        CAPTURE(vs, e, e_th, stats.steps_accepted);
+        // |delta (v1 - v0)| <= 2 N tol V with V = v; e_th's own rounding is far below (a few eps).
+        REQUIRE(std::abs(e - e_th) <= 2 * N * tol);
+    }
+}
+
+namespace {
+/// Force histories of the paper scene (every 1e-7 s) by Odeint and by GSL at tolerance \p tol up to
+/// \p t_end, and the bound on their difference.
+void cross_check(bool adhesion, double t_end, double tol, bool pair = false)
+{
+    Scene sc = Scene::from_file(test::events::paths::paper_scene);
+    sc.set(std::string("adhesion.enabled=") + (adhesion ? "true" : "false"));
+    if (pair)  // two paper particles at 10 m/s, no hammer, no wall
+        for (const char* s : {"chain.count=2", "hammer.enabled=false", "wall.enabled=false", "chain.first_velocity_m_per_s=10"})
+            sc.set(s);
+    const RunSetup<double> r = make_setup<double>(sc);
+    const auto& md = r.model;
+    std::vector<std::vector<double>> fo, fg;
+    double kmax = 0;
+    const auto rec = [&](std::vector<std::vector<double>>& into) {
+        return [&](double, const EventsState<double>& s) {
+            into.push_back(s.f);
+            for (int j = 0; j <= md.n; ++j)
+                kmax = std::max(kmax, mode_stiffness_repulsive(law_of(md, j), s.modes[std::size_t(j)], s.h[std::size_t(j)]));
+        };
+    };
+    std::vector<EventRecord<double>> lo, lg;
+    EventsOptions<double> oo, og;
+    oo.log = &lo;
+    og.log = &lg;
+    EventsState<double> so = initial_events_state(md, r.v0, r.v_first), sg = so;
+    const auto a = integrate_events(md, so, t_end, tol, 1e-7, rec(fo), oo);
+    const auto b = integrate_events_gsl(md, sg, t_end, tol, 1e-7, rec(fg), og);
+    REQUIRE(fo.size() == fg.size());
+    REQUIRE(a.events_located == b.events_located);
+    for (int j = 0; j <= md.n; ++j) REQUIRE(guards_of(lo, j) == guards_of(lg, j));
+    double fmax = 0, dmax = 0;
+    for (std::size_t i = 0; i < fo.size(); ++i)
+        for (std::size_t j = 0; j < fo[i].size(); ++j) {
+            fmax = std::max(fmax, std::abs(fg[i][j]));
+            dmax = std::max(dmax, std::abs(fo[i][j] - fg[i][j]));
+        }
+    // Each run's displacements err by at most N rel_tol L (the flow's amplification over these few
+    // microseconds taken as 1, see the file comment), an overlap by twice that, a force by the largest
+    // repulsive tangent stiffness times it (the adhesive term's stiffness exceeds it only within a few nm of
+    // touch and opening, where the force itself is below 1e-4 of max|F|).
+    const double L = std::max(r.v0, r.v_first) * std::sqrt(md.m / md.pp.k);
+    const double bound = 2 * kmax * L * tol * double(a.steps_accepted + b.steps_accepted) / fmax;
+    CAPTURE(adhesion, a.steps_accepted, b.steps_accepted, a.events_located, dmax / fmax, bound);
+    REQUIRE(dmax / fmax <= bound);
+}
+} // namespace
+
+TEST_CASE("paper scene, 3 us: Odeint RKF78 and GSL rk8pd agree within their error bounds, same events", "[property]")
+{
+    cross_check(false, 3e-6, 1e-10);
+    cross_check(true, 3e-6, 1e-10);
+}
+
+TEST_CASE("two-sphere impact with adhesion: Odeint RKF78 and GSL rk8pd agree within their error bounds", "[property]")
+{
+    cross_check(true, 2e-6, 1e-12, true);
+    cross_check(false, 2e-6, 1e-12, true);
+}
+
+TEST_CASE("paper scene, 15 us: Odeint RKF78 and GSL rk8pd agree within their error bounds, same events", "[slow]")
+{
+    cross_check(false, 15e-6, 1e-12);
+    cross_check(true, 15e-6, 1e-12);
+}
+
+TEST_CASE("hydraulic switch-off at the located hammer stop (hydraulic.mode = until_stop)", "[property]")
+{
+    // A short chain (20 particles) and a light hammer (7 particle masses) so that the hammer stops within 10 us.
+    Scene sc = Scene::from_file(test::events::paths::paper_scene);
+    for (const char* s : {"chain.count=20", "hammer.mass_kg=1e-8", "hydraulic.mode=until_stop", "adhesion.enabled=false"})
+        sc.set(s);
+    const RunSetup<double> r = make_setup<double>(sc);
+    const auto& md = r.model;
+    EventsState<double> st = initial_events_state(md, r.v0, r.v_first);
+    std::vector<EventRecord<double>> log;
+    EventsOptions<double> opt;
+    opt.log = &log;
+    const double tol = 1e-10;
+    bool checked_after = false;
+    double stop = NAN;
+    const auto obs = [&](double t, const EventsState<double>& s) {
+        if (!std::isnan(stop) && t > stop) {
+            REQUIRE_FALSE(s.hydraulic_on);
+            REQUIRE(s.FH == -s.f[0]);  // the hydraulic force no longer acts
+            checked_after = true;
+        } else {
+            REQUIRE(s.hydraulic_on);
+            REQUIRE(s.FH == md.P - s.f[0]);
+        }
+    };
+    // First pass to learn the stop time, second to check the observer's view on both sides of it.
+    EventsState<double> s1 = st;
+    const auto st1 = integrate_events(md, s1, 10e-6, tol, 1e-7, [](double, const EventsState<double>&) {});
+    REQUIRE(std::isfinite(st1.hammer_stop_time));
+    stop = st1.hammer_stop_time;
+    const auto st2 = integrate_events(md, st, 10e-6, tol, 1e-7, obs, opt);
+    REQUIRE(checked_after);
+    REQUIRE(st2.hammer_stop_time == stop);
+    int stops = 0;
+    for (const auto& e : log)
+        if (e.contact < 0) {
+            ++stops;
+            REQUIRE(e.t == stop);
+            // The largest compaction is the hammer displacement at its stop (vH = 0 there): no sample exceeds it.
+            REQUIRE(st2.max_compaction == e.h);
+        }
+    REQUIRE(stops == 1);
+}
+
+TEST_CASE("bad arguments are refused with the name, the value and the valid range", "[property]")
+{
+    const RunSetup<double> r = pair_setup<double>("hertz", "10");
+    const auto none = [](double, const EventsState<double>&) {};
+    EventsState<double> st = initial_events_state(r.model, r.v0, r.v_first);
+    using Catch::Matchers::Contains;
+    REQUIRE_THROWS_WITH(integrate_events(r.model, st, 1e-6, 0.0, 0.0, none), Contains("rel_tol = 0") && Contains("(0, 1)"));
+    REQUIRE_THROWS_WITH(integrate_events(r.model, st, 1e-6, 2.0, 0.0, none), Contains("rel_tol = 2") && Contains("(0, 1)"));
+    REQUIRE_THROWS_WITH(integrate_events_gsl(r.model, st, 1e-6, -1.0, 0.0, none), Contains("rel_tol = -1"));
+    REQUIRE_THROWS_WITH(integrate_events(r.model, st, 0.0, 1e-10, 0.0, none), Contains("t_end = 0") && Contains("start time"));
+    REQUIRE_THROWS_WITH(integrate_events(r.model, st, 1e-6, 1e-10, -1e-7, none), Contains("dt_sample") && Contains("[0, inf)"));
+}
