@@ -31,6 +31,12 @@ set(SHOCKCHAIN_TEST_CATEGORIES unit property precision)
 # it saves most of the parse time of each test file.
 add_library(shockchain_test_pch OBJECT support/pch.cpp)
 target_link_libraries(shockchain_test_pch PRIVATE shockchain_test_support)
+# The test executables are compiled at -O1 (about 40 % less compile time than -O3): they check values, which
+# -O1 and -O3 compute alike (no fast-math, no floating-point contraction: CMakeLists.txt); the code whose
+# speed matters, the command, the support library and the LAMMPS style, keeps the build type's -O3.
+set(SHOCKCHAIN_TEST_OPT $<$<CONFIG:Release>:-O1>)
+target_compile_options(shockchain_test_pch PRIVATE ${SHOCKCHAIN_TEST_OPT})
+target_compile_options(shockchain_catch_main PRIVATE ${SHOCKCHAIN_TEST_OPT})
 target_precompile_headers(shockchain_test_pch PRIVATE support/pch.hpp)
 
 # shockchain_catch_test(<name> SOURCES <files...> CATEGORIES <tags...> [LIBS <targets...>])
@@ -39,6 +45,7 @@ function(shockchain_catch_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;CATEGORIES" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE shockchain_test_support ${T_LIBS})
+  target_compile_options(${name} PRIVATE ${SHOCKCHAIN_TEST_OPT})
   set_property(GLOBAL APPEND PROPERTY SHOCKCHAIN_CATCH_TESTS ${name})
   target_precompile_headers(${name} REUSE_FROM shockchain_test_pch)
   # Disjoint partitions by category, so that a test case with two category tags is registered once.
@@ -77,7 +84,7 @@ shockchain_catch_test(test_scene_law SOURCES test_scene_law.cpp LIBS shockchain_
 
 # CLI tests: shell scripts that run the built binary.
 find_program(SHOCKCHAIN_BASH bash REQUIRED)
-foreach(script contact_bad_input contact_output bench ab)
+foreach(script contact_bad_input contact_output bench ab events_run)
   add_test(NAME "cli: ${script}"
            COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/cli/${script}.sh $<TARGET_FILE:shockchain>
            WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

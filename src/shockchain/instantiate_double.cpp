@@ -1,6 +1,7 @@
 /// \file
 /// The run driver and the scene layer compiled for double (declared `extern template` in simulate.hpp, so
 /// that each scalar type is compiled once, in its own translation unit).
+#include "shockchain/events/simulate_events.hpp"
 #include "shockchain/simulate.hpp"
 
 namespace shockchain {

@@ -9,6 +9,7 @@
 #include "shockchain/errors.hpp"
 #include "shockchain/io.hpp"
 #include "shockchain/scene_setup.hpp"
+#include "shockchain/stability_exact.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -85,6 +86,9 @@ struct RunSummary {
     double chi_max = NAN;
     double yield_force_jump_N = 0;
     std::string backend = "reference";
+    std::string integrator = "verlet";  ///< time.integrator
+    long long events_located = 0, steps_accepted = 0, steps_rejected = 0;
+    double stability_limit_exact_min_s = INFINITY;  ///< smallest exact critical step of the linearised chain [s]
 };
 
 /// Guards against a run that has left the model's or the scheme's domain: a non-finite state, the
@@ -110,10 +114,17 @@ public:
         stability(st, t);
     }
 
-    /// At a frame: the contact radius of every contact against limits.max_radius_ratio.
+    /// At a frame: the contact radius of every contact against limits.max_radius_ratio; and, when the
+    /// local (Gershgorin) stability bound of the last step is the smallest of any frame so far, the exact
+    /// critical step of the linearised chain (stability_exact.hpp: an eigenvalue problem of the N bodies,
+    /// so only where the local bound says the limit is nearest).
     void frame(const ChainState<S>& st, double t)
     {
         const ChainModel<S>& md = r_.model;
+        if (step_margin_ < frame_margin_min_) {
+            frame_margin_min_ = step_margin_;
+            exact_min_ = std::min(exact_min_, critical_step_exact(md, st.k_rep));
+        }
         for (int j = 0; j <= md.n; ++j) {
             if (!contact_active(md, j)) continue;
             const auto& c = st.hist[static_cast<std::size_t>(j)];
@@ -138,6 +149,7 @@ public:
     void finish(RunSummary& out) const
     {
         out.stability_margin_min = margin_min_;
+        out.stability_limit_exact_min_s = exact_min_;
         out.max_radius_ratio = max_radius_ratio_;
         out.max_overlap_ratio = max_overlap_ratio_;
         out.radius_warning = max_radius_ratio_ > r_.radius_warn;
@@ -153,9 +165,11 @@ private:
         const S kmax = max_of<MaxOp::sum>(k, k + 1, n);
         S lam = gershgorin_lambda(kmax, md.m);
         if (md.hammer) lam = std::max(lam, gershgorin_lambda(st.k_rep[0], md.M));
+        step_margin_ = INFINITY;
         if (lam == S(0)) return;
         const S dt_crit = S(2) / sqrt_rn(lam);
         const double margin = to_double(dt_crit / md.dt);
+        step_margin_ = margin;
         margin_min_ = std::min(margin_min_, margin);
         if (margin >= 1.0) return;
         std::size_t at = 0;  // the first particle whose springs give kmax
@@ -170,6 +184,9 @@ private:
 
     const RunSetup<S>& r_;
     double margin_min_ = INFINITY, max_radius_ratio_ = 0, max_overlap_ratio_ = 0;
+    double step_margin_ = INFINITY;       ///< the local bound's margin at the last step
+    double frame_margin_min_ = INFINITY;  ///< the smallest step_margin_ at any frame so far
+    double exact_min_ = INFINITY;         ///< the smallest exact critical step evaluated [s]
 };
 
 /// The energy audit: the ledger (ledger()) at every frame, and the discrete energy identity of velocity
@@ -223,7 +240,11 @@ public:
         if (st.hydraulic_on) w_hyd_ = md_.P * st.uH;
     }
 
-/// The ledger at a frame; records the largest residual.
+    /// The work of the hydraulic force so far, given by a driver that does not call step() (the events
+    /// integrator, which locates the hammer stop itself).
+    void set_hydraulic_work(const S& w) { w_hyd_ = w; }
+
+    /// The ledger at a frame; records the largest residual.
     Ledger<S> frame(const ChainState<S>& st)
     {
         const Ledger<S> L = ledger(md_, st, ke0_, w_hyd_);

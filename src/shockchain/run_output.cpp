@@ -79,7 +79,12 @@ std::string summary_json(const RunSummary& r, const std::string& precision)
     kv("energy_balance_max_rel", json_number(r.energy_balance_max_rel));
     kv("energy_balance_end_rel", json_number(r.energy_balance_end_rel));
     kv("verlet_identity_rel", json_number(r.verlet_identity_rel));
-    kv("stability_margin_min", json_number(r.stability_margin_min), true);
+    kv("stability_margin_min", json_number(r.stability_margin_min));
+    kv("stability_limit_exact_min_s", json_number(r.stability_limit_exact_min_s));
+    o << "  \"integrator\": \"" << r.integrator << "\",\n";
+    kv("events_located", std::to_string(r.events_located));
+    kv("steps_accepted", std::to_string(r.steps_accepted));
+    kv("steps_rejected", std::to_string(r.steps_rejected), true);
     o << "}\n";
     return o.str();
 }

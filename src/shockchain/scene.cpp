@@ -60,6 +60,11 @@ std::vector<KeySpec> build_schema()
         {"time.f_t", VK::real, "0.01", "-", R::f_t, {}, "time-step factor of eq. (19)"},
         {"time.dt_s", VK::real, "", "s", R::positive, {}, "explicit time step; overrides time.f_t"},
         {"time.end_s", VK::real, "250e-6", "s", R::positive, {}, "simulated time"},
+        {"time.integrator", VK::text, "verlet", "-", R::any, {"verlet", "events"},
+         "verlet: the paper's central-difference scheme, eqs. (17)-(18), at the fixed step; events: adaptive "
+         "Runge-Kutta-Fehlberg 7(8) with every regime switch located (docs/events.md)"},
+        {"time.rel_tolerance", VK::real, "1e-10", "-", R::positive, {},
+         "error tolerance of time.integrator = events, on the scaled state (docs/events.md)"},
         {"output.interval_s", VK::real, "1e-7", "s", R::positive, {}, "sampling interval of the time series"},
         {"output.particles", VK::boolean, "true", "-", R::any, {}, "write particles.csv"},
         {"output.contacts", VK::boolean, "true", "-", R::any, {}, "write contacts.csv"},

@@ -30,6 +30,8 @@ template <class S> struct RunSetup {
     bool dt_explicit;
     S powder_mass;           ///< N m [kg]
     S hammer_energy_J_per_g; ///< hammer KE per gram of powder
+    bool events = false;     ///< time.integrator = events (else the paper's Verlet scheme)
+    S rel_tolerance;         ///< time.rel_tolerance of the events integrator
 };
 
 /// The value of scene key `hydraulic.mode`; InputError naming the key, the value and the valid ones.
@@ -83,6 +85,8 @@ template <class S> RunSetup<S> make_setup(const Scene& sc)
     r.dt_explicit = sc.has("time.dt_s");
     md.dt = r.dt_explicit ? sc.real<S>("time.dt_s") : r.dt_eq19;
     r.end_time = sc.real<S>("time.end_s");
+    r.events = parse_choice<bool>("time.integrator", sc.text("time.integrator"), {{"verlet", false}, {"events", true}});
+    r.rel_tolerance = sc.real<S>("time.rel_tolerance");
     if (!(r.end_time > md.dt))
         throw InputError("scene key 'time.end_s' = " + sc.text("time.end_s") + ": must exceed the time step " +
                          fmt(md.dt, 6) + " s");

@@ -45,16 +45,12 @@ void integrate_steps(const ChainModel<S>& md, ChainState<S>& st, long long steps
     }
 }
 
-/// Integrate a scene with backend \p Backend. Throws NumericalError (non-finite state, stability limit,
-/// validity limit) and IoError when \p interrupted becomes true.
-template <class Backend, class S>
-RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::atomic<bool>* interrupted,
-                    const Progress& progress)
+/// The fields of a RunSummary that the setup fixes (time step, masses, forces, law constants).
+template <class S> RunSummary summary_of_setup(const RunSetup<S>& r)
 {
     const ChainModel<S>& md = r.model;
     const double dt = to_double(md.dt);
     RunSummary out;
-    out.backend = Backend::name;
     out.time_step_s = dt;
     out.dt_eq19_s = to_double(r.dt_eq19);
     out.f_t = r.dt_explicit ? to_double(md.dt / r.dt_eq19 * r.f_t) : to_double(r.f_t);
@@ -71,6 +67,19 @@ RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::a
     out.chi_max = md.pp.p.adhesion ? to_double(chi_max(md.pp)) : NAN;
     out.yield_force_jump_N = to_double(yield_force_jump(md.pp));
 
+    return out;
+}
+
+/// Integrate a scene with backend \p Backend. Throws NumericalError (non-finite state, stability limit,
+/// validity limit) and IoError when \p interrupted becomes true.
+template <class Backend, class S>
+RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::atomic<bool>* interrupted,
+                    const Progress& progress)
+{
+    const ChainModel<S>& md = r.model;
+    const double dt = to_double(md.dt);
+    RunSummary out = summary_of_setup(r);
+    out.backend = Backend::name;
     ChainState<S> st = initial_state<Backend>(md, r.v0, r.v_first);
     NumericalGuards<S> guards(r);
     EnergyAudit<S> energy(md, st);
@@ -111,14 +120,22 @@ RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::a
     energy.finish(st, out);
     shock.finish(out);
     extremes.finish(out);
+    out.steps_accepted = r.steps;
     return out;
 }
+
+/// simulate() with time.integrator = events: src/shockchain/events/simulate_events.hpp, compiled in the
+/// same translation units as simulate() (src/shockchain/instantiate_<scalar>.cpp).
+template <class S>
+RunSummary simulate_events(const RunSetup<S>& r, const FrameSink<S>& sink, const std::atomic<bool>* interrupted,
+                           const Progress& progress);
 
 /// simulate() with the backend named by \p backend.
 template <class S>
 RunSummary simulate(BackendKind backend, const RunSetup<S>& r, const FrameSink<S>& sink,
                     const std::atomic<bool>* interrupted, const Progress& progress)
 {
+    if (r.events) return simulate_events(r, sink, interrupted, progress);
     return backend == BackendKind::fast ? simulate<fast::Backend>(r, sink, interrupted, progress)
                                         : simulate<ReferenceBackend>(r, sink, interrupted, progress);
 }

@@ -100,13 +100,13 @@ TEST_CASE("shockchain run rejects chain.count = 0 naming key, value and range", 
     expect_rejected("count0", {"good.toml", "--set", "chain.count=0"}, exit_input, {"chain.count", "= 0", "valid range"});
 }
 
-TEST_CASE("shockchain run states for chain.count the valid range it enforces (>= 2)", "[cli]")
+TEST_CASE("shockchain run states for chain.count the valid range it enforces (2 .. 10^8)", "[cli]")
 {
-    // make_setup() requires chain.count >= 2 ("valid range integer >= 2"); the schema check runs first
+    // make_setup() requires chain.count >= 2; the schema check (range "integer 2 .. 100000000") runs first
     // and reports its own range for 0. A stated range must not include a value that is then rejected.
     for (const char* v : {"0", "1"})
         expect_rejected(std::string("count_range") + v, {"good.toml", "--set", std::string("chain.count=") + v}, exit_input,
-                        {"chain.count", "integer >= 2"});
+                        {"chain.count", "integer 2 .. 100000000"});
 }
 
 TEST_CASE("shockchain run rejects time.f_t = 3 naming key, value and range", "[cli]")

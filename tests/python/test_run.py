@@ -51,7 +51,7 @@ def test_output_switches_and_precision():
 def test_bad_scene_input():
     with pytest.raises(ValueError, match=r"unknown scene key 'chain.cont'; did you mean 'chain.count'\?"):
         shockchain.run({"chain": {"cont": 3}})
-    with pytest.raises(ValueError, match=r"scene key 'chain.count' = 1 .*valid range integer >= 2"):
+    with pytest.raises(ValueError, match=r"scene key 'chain.count' = 1 .*valid range integer 2 \.\. 100000000"):
         shockchain.run({**SMALL, "chain": {"count": 1}})
     with pytest.raises(ValueError, match="give exactly one"):
         shockchain.run({"chain": {"count": 3}})
@@ -64,7 +64,7 @@ def test_bad_scene_input():
 def test_runs_too_large_for_memory_are_refused_up_front():
     with pytest.raises(MemoryError, match="the run's frames would take .* GB, more than this machine's"):
         shockchain.run({**SMALL, "time": {"end_s": 1.0}, "output": {"interval_s": 1e-12}})
-    with pytest.raises(ValueError, match="beyond 64-bit integers"):
+    with pytest.raises(ValueError, match="valid range up to 1e12 steps"):
         shockchain.run({**SMALL, "time": {"end_s": 1e300}})
 
 

@@ -16,7 +16,9 @@ add_test(NAME lammps_paper_scene_identical_on_1_2_4_ranks                       
          COMMAND ${_py} ${_src}/paper_scene.py $<TARGET_FILE:shockchain-lmp> $<TARGET_FILE:shockchain>
                  ${_bin}/paper_scene_ranks.md --ranks 2,4)
 set_tests_properties(lammps_paper_scene_matches_shockchain_run_to_1e-9 lammps_paper_scene_identical_on_1_2_4_ranks
-                     PROPERTIES LABELS "lammps" TIMEOUT 300)
+                     PROPERTIES LABELS "lammps" TIMEOUT 900)
+# 4 MPI ranks on 2 cores: alone, so that no other test competes with the oversubscribed ranks.
+set_tests_properties(lammps_paper_scene_identical_on_1_2_4_ranks PROPERTIES RUN_SERIAL TRUE)
 if(TARGET shockchain-lmp-mutant)
   add_test(NAME lammps_audit_passes_the_port_and_fails_a_mutant                              # [9 s]
            COMMAND ${_py} ${_src}/audit_port.py $<TARGET_FILE:shockchain-lmp> $<TARGET_FILE:shockchain-lmp-mutant>
