@@ -106,6 +106,15 @@ tmp=$(mktemp)
   for f in cross_code_lammps peers_bench; do
     [ -f "$frag/$f.md" ] && { tail -n +2 "$frag/$f.md" | sed -e 's/^#/##/'; echo; }
   done
+  echo "## Converged reference solutions and the two integrators"
+  echo
+  echo "The events integrator (\`time.integrator = events\`) against the paper's Verlet scheme: the convergence"
+  echo "tables (error against tolerance for both integrators, the Verlet runs' error against the converged"
+  echo "solution with the observed orders, the issue's checks up to the hammer stop, the cost goal and what"
+  echo "bounds it) are in [events](events.md), made by \`verification/events/convergence.py\` (by hand:"
+  echo "\`ctest -L manual\`). \`tests/cli/events_run.sh\` checks in every test run that events at rel_tolerance"
+  echo "1e-8 and Verlet at f_t = 0.0025 agree to 1e-5 on the hammer stop, the largest force and the compaction."
+  echo
   echo "## Scope"
   echo
   echo "Nothing of issue 5's list is missing. The slow variants (\`precision_ladder.py --long\`: mp50 at 30 us;"
