@@ -98,7 +98,10 @@ TEST_CASE("shockchain run above the stability limit exits 3, names the failure a
                            dir);
     INFO("stderr: " << p.err);
     CHECK(p.exit_code == exit_numerical);
-    CHECK_THAT(p.err, Catch::Matchers::Matches(std::string("shockchain: numerical failure: ") + stability_message_re() + "\n"));
+    // The pattern built by append (g++ 12 at -O1 warns, wrongly, on the temporaries of a + b + c chain here).
+    std::string pattern = "shockchain: numerical failure: ";
+    pattern.append(stability_message_re()).push_back('\n');
+    CHECK_THAT(p.err, Catch::Matchers::Matches(pattern));
     CHECK_FALSE(fs::exists(out));
     CHECK(entries(dir).empty());  // no temporary directory left behind either
 }

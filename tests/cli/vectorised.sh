@@ -6,7 +6,9 @@
 # in tests/fast/, at a higher speed), and no bit-level test can see whether it did, hence this check on the
 # machine code. The function is usually inlined into its caller, so the check reads every out-of-line
 # function of the binary whose name holds the fast backend's double instantiation
-# (`shockchain::fast::Backend` with `double`): the Hertz loop is in one of them if it is anywhere.
+# (`shockchain::fast::Backend` with `double`): the Hertz loop is in one of them if it is anywhere. As a
+# control, the reference backend's double functions (the same driver and observers, update() per contact)
+# must have none, so that the packed square roots found are the Hertz loop's.
 # g++ 12 vectorises it for AVX-512 targets, and for AVX and AVX2 targets with -fno-trapping-math, which
 # CMakeLists.txt sets where the target has AVX (the select h > 0 ? h : 0 evaluated for every lane); so the
 # check applies to a build that uses AVX registers (ymm or zmm) at all: the default -march=native build on

@@ -384,7 +384,7 @@ template <class S> Recorded<S> record(BackendKind backend, const RunSetup<S>& se
 // is that of the field list of src/shockchain/observers.hpp at the time of writing (x86-64: 8-byte
 // doubles and vector pointers, a 32-byte std::string): a field added there changes it, and fails the
 // build here until it is added to summary_diff().
-static_assert(sizeof(RunSummary) == 352, "RunSummary changed: add the new field to summary_diff()");
+static_assert(sizeof(RunSummary) == 416, "RunSummary changed: add the new field to summary_diff()");
 
 std::string summary_diff(const RunSummary& f, const RunSummary& r)
 {
@@ -407,6 +407,8 @@ std::string summary_diff(const RunSummary& f, const RunSummary& r)
     SC_D(energy_balance_max_rel); SC_D(energy_balance_end_rel); SC_D(verlet_identity_rel);
     SC_D(stability_margin_min); SC_D(max_radius_ratio); SC_D(max_overlap_ratio); SC_I(radius_warning);
     SC_I(contacts); SC_D(chi_max); SC_D(yield_force_jump_N);
+    SC_I(events_located); SC_I(steps_accepted); SC_I(steps_rejected); SC_D(stability_limit_exact_min_s);
+    if (f.integrator != r.integrator) out += "integrator: " + f.integrator + " (fast) instead of " + r.integrator + "; ";
 #undef SC_D
 #undef SC_I
     itg("front_speed_m_per_s size", static_cast<long long>(f.front_speed_m_per_s.size()),
