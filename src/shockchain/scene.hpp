@@ -42,6 +42,9 @@ struct KeySpec {
 /// The full schema, in documentation order.
 const std::vector<KeySpec>& scene_schema();
 
+/// Levenshtein distance of two texts (the "did you mean" of an unknown key).
+std::size_t edit_distance(const std::string& a, const std::string& b);
+
 /// Human-readable valid range of a key ("(0, inf)", "one of: a, b").
 std::string range_text(const KeySpec& k);
 

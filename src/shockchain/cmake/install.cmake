@@ -29,7 +29,7 @@ target_include_directories(shockchain_export INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
   $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(shockchain_export INTERFACE Boost::headers quadmath)
+target_link_libraries(shockchain_export INTERFACE Boost::headers Eigen3::Eigen quadmath)
 add_library(shockchain::shockchain ALIAS shockchain_export)
 
 # shockchain::scene: Scene (TOML scene files, the key schema), scene_law(), the I/O helpers, and the
