@@ -140,7 +140,7 @@ $peer_list, shockchain, in turn).
 Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc) cores, $(uname -sr); each run pinned with \`${pin:-(taskset unavailable: not pinned)}\`;
 load average before / after: $load0 / $load1 (the machine is shared: numbers taken under load are noisier).
 $versions
-shockchain $(git -C "$root" describe --always --dirty 2>/dev/null || echo unknown), \`$rel_sc\`, Release${flags:+ ($flags)}.
+shockchain $("$sc" --version 2>/dev/null | sed "s/^shockchain //" || echo unknown) (the binary's version: the commit it was built at), \`$rel_sc\`, Release${flags:+ ($flags)}.
 
 Case: 100 spheres, Hertz only, sphere 1 at 10 m/s, free ends, dt = 2.3e-9 s, $steps steps (the scene of
 \`docs/verification/cross_code_lammps.md\`). LAMMPS: its "Loop time of ..." for the \`run\` (no dump, thermo every

@@ -41,7 +41,7 @@ printf '%s\n' "${rows[@]}" > "$work/rows.txt"
 tmp=$(mktemp)
 {
   echo "Machine: $(lscpu | sed -n 's/^Model name: *//p' | head -1), $(nproc --all) cores; one core used (pinned when run under taskset); $(g++ --version | head -1)."
-  echo "Date: $(date -u +%Y-%m-%d). shockchain $(git -C "$here" describe --always --dirty 2> /dev/null || echo unknown)."
+  echo "Date: $(date -u +%Y-%m-%d). shockchain $("$bin" --version 2>/dev/null | sed "s/^shockchain //" || echo unknown) (the binary's version)."
   echo "Command: \`verification/performance/bench_table.sh\`; each row is the median of $reps invocations of"
   echo "\`shockchain bench ARGS --repeat 1 --json\`, interleaved by row. \"ratio\" is the row's time per particle-step"
   echo "over that of the row named in \"vs\" (for the precision rows: the time of the same steps in double)."
