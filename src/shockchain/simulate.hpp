@@ -125,7 +125,7 @@ RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::a
 }
 
 /// simulate() with time.integrator = events: src/shockchain/events/simulate_events.hpp, compiled in the
-/// same translation units as simulate() (src/shockchain/instantiate_<scalar>.cpp).
+/// same translation units as simulate() (src/shockchain/instantiate_*.cpp).
 template <class S>
 RunSummary simulate_events(const RunSetup<S>& r, const FrameSink<S>& sink, const std::atomic<bool>* interrupted,
                            const Progress& progress);

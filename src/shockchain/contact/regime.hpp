@@ -147,7 +147,7 @@ template <class S> S plastic_force(const ContactLaw<S>& law, const S& h, const S
 } // namespace detail
 
 /// Evaluate the composed law at overlap \p h and advance the history: the one transition switch, one
-/// branch per regime, in the order of section 3 of \cite shoaib2011:
+/// branch per regime, in the order of section 3 of \cite shoaib2011 :
 /// 1. ContactModel::hertz: eq. (3) (+ adhesion), reversible; ContactModel::plastic_linear: eq. (8) as a
 ///    reversible spring.
 /// 2. virgin contact: \f$h \le 0\f$ separated; \f$0 < h < h_y\f$ Hertz eq. (3) (+ adhesion, eq. (15)'s second term).
