@@ -121,7 +121,8 @@ public:
     void frame(const ChainState<S>& st, double t)
     {
         const ChainModel<S>& md = r_.model;
-        if (step_margin_ < frame_margin_min_) {
+        // The eigenvalue problem costs O(N^2): evaluated for chains of up to exact_limit_bodies only.
+        if (step_margin_ < frame_margin_min_ && md.n <= exact_limit_bodies) {
             frame_margin_min_ = step_margin_;
             exact_min_ = std::min(exact_min_, critical_step_exact(md, st.k_rep));
         }
@@ -143,13 +144,17 @@ public:
         }
     }
 
+    /// The largest chain for which frame() evaluates the exact critical step (stability_limit_exact_min_s
+    /// is NaN beyond: the tridiagonal eigenvalue problem costs O(N^2), 10 ms at this size).
+    static constexpr int exact_limit_bodies = 2000;
+
     /// The smallest ratio of the critical step to the step so far.
     double margin_min() const { return margin_min_; }
 
     void finish(RunSummary& out) const
     {
         out.stability_margin_min = margin_min_;
-        out.stability_limit_exact_min_s = exact_min_;
+        out.stability_limit_exact_min_s = r_.model.n <= exact_limit_bodies ? exact_min_ : NAN;
         out.max_radius_ratio = max_radius_ratio_;
         out.max_overlap_ratio = max_overlap_ratio_;
         out.radius_warning = max_radius_ratio_ > r_.radius_warn;

@@ -67,7 +67,8 @@ RunSummary simulate_events(const RunSetup<S>& r, const FrameSink<S>& sink, const
                                                                                      : md.P * uH_stop);
         shock.step(st, td);
         guards.frame(st, td);
-        exact_min = std::min(exact_min, critical_step_exact(md, st.k_rep));
+        if (md.n <= NumericalGuards<S>::exact_limit_bodies)
+            exact_min = std::min(exact_min, critical_step_exact(md, st.k_rep));
         const Ledger<S> L = energy.frame(st);
         if (sink) sink(md, st, L, shock.front(), NAN);
         if (interrupted && interrupted->load()) throw IoError("interrupted by a signal; no output written");
@@ -85,7 +86,7 @@ RunSummary simulate_events(const RunSetup<S>& r, const FrameSink<S>& sink, const
     energy.finish(st, out);
     shock.finish(out);
     out.stability_margin_min = NAN;
-    out.stability_limit_exact_min_s = exact_min;
+    out.stability_limit_exact_min_s = md.n <= NumericalGuards<S>::exact_limit_bodies ? exact_min : NAN;
     out.verlet_identity_rel = NAN;
     out.hammer_stop_time_s = to_double(stats.hammer_stop_time);
     out.max_contact_force_N = to_double(stats.max_contact_force);
