@@ -31,10 +31,14 @@ add_test(NAME work_precision_error_falls_with_dt                                
          COMMAND ${_vpy} ${_vsrc}/work_precision/work_precision.py $<TARGET_FILE:shockchain>
                  ${_vbin}/work_precision.md ${_vbin}/work_precision.png)
 set_tests_properties(plastic_chain_front_moves_at_long_wave_speed_with_airy_lag elastoplastic_restitution_equals_law_energies
-                     linear_chain_matches_exact_modal_solution_at_order_2
-                     paper_scene_observed_convergence_orders paper_scene_precision_ladder_shrinks_differences
-                     hard_cases_behave_as_required work_precision_error_falls_with_dt
+                     linear_chain_matches_exact_modal_solution_at_order_2 hard_cases_behave_as_required
                      PROPERTIES LABELS "verification" TIMEOUT 300)
+# The studies of 10-30 s each (about 50 s of the 2 cores together): in `./tests/run.sh --full` (label slow),
+# so that the quick tier keeps to its 6 minutes. Each is a study over many runs (orders, precisions, the
+# work-precision diagram); the quick tier keeps one-run checks of the same properties (tests/chain/).
+set_tests_properties(paper_scene_observed_convergence_orders paper_scene_precision_ladder_shrinks_differences
+                     work_precision_error_falls_with_dt
+                     PROPERTIES LABELS "verification;slow" TIMEOUT 300)
 # Longer variants (40-100 s, load-dependent): mp50 at 30 us, 10^5-particle chain. Not in the default CI: only with
 # -DSHOCKCHAIN_SLOW_VERIFICATION=ON, and labelled "slow" (`ctest -LE slow` excludes them).
 option(SHOCKCHAIN_SLOW_VERIFICATION "register the > 60 s verification checks as ctest tests" OFF)

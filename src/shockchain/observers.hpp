@@ -59,6 +59,49 @@ template <class S> bool all_finite(const std::vector<S>& x)
     }
 }
 
+/// What the per-step observers read off the state after a step, gathered in one place so that a backend
+/// may compute it inside its own loops (the fast backend, src/shockchain/fast/fused_step.hpp). Every
+/// field is a maximum, a finiteness test or a first index: the same in every order of evaluation.
+template <class S> struct StepScan {
+    bool finite = true;  ///< \f$F_i\f$, \f$F_H\f$, \f$u_H\f$, \f$v_H\f$ all finite
+    S k_pair_max;        ///< \f$\max(0, \max_{i<N}(k_i + k_{i+1}))\f$ of the repulsive stiffnesses [N/m]
+    S f_max;             ///< \f$\max(0, \max_j f_j)\f$ over the contacts \f$0..N\f$ [N]
+    std::size_t front = 0;  ///< the first particle with the largest \f$|\bar F_i|\f$
+};
+
+/// The first \f$i\f$ with \f$|x_i| = m\f$, \f$m = \max(0, \max_k |x_k|)\f$ given (\p n - 1 when none: a
+/// non-finite array). The smallest such i is the same in any order (`omp simd`).
+template <class S> std::size_t first_abs_max(const S* x, std::size_t n, const S& m)
+{
+    using std::abs;
+    std::size_t first = n - 1;
+    if constexpr (std::is_floating_point_v<S>) {
+#pragma omp simd reduction(min : first)
+        for (std::size_t i = 0; i < n; ++i) first = abs(x[i]) == m ? std::min(first, i) : first;
+    } else {
+        for (std::size_t i = 0; i < n; ++i) first = abs(x[i]) == m ? std::min(first, i) : first;
+    }
+    return first;
+}
+/// first_abs_max() with its maximum found here.
+template <class S> std::size_t first_abs_max(const S* x, std::size_t n)
+{
+    return first_abs_max(x, n, max_of<MaxOp::abs>(x, x, n));
+}
+
+/// The StepScan of a state, one quantity at a time (the reference backend's).
+template <class S> StepScan<S> scan_step(const ChainModel<S>& md, const ChainState<S>& st)
+{
+    const std::size_t n = static_cast<std::size_t>(md.n);
+    StepScan<S> sc;
+    sc.finite = is_finite(st.FH) && is_finite(st.uH) && is_finite(st.vH) && all_finite(st.F);
+    const S* k = st.k_rep.data();
+    sc.k_pair_max = max_of<MaxOp::sum>(k, k + 1, n);
+    sc.f_max = max_of<MaxOp::value>(st.f.data(), st.f.data(), st.f.size());
+    sc.front = first_abs_max(st.F.data(), n);
+    return sc;
+}
+
 /// Results of a run, for summary.json (double: these are reported numbers, not state).
 struct RunSummary {
     double time_step_s = 0, dt_eq19_s = 0, f_t = 0, end_time_s = 0;
@@ -98,12 +141,12 @@ template <class S> class NumericalGuards {
 public:
     explicit NumericalGuards(const RunSetup<S>& r) : r_(r) {}
 
-    /// After a step: finite state, then the stability bound.
-    void step(const ChainState<S>& st, double t)
+    /// After a step, from its StepScan \p sc: finite state, then the stability bound.
+    void step(const ChainState<S>& st, double t, const StepScan<S>& sc)
     {
         const ChainModel<S>& md = r_.model;
         const std::size_t n = static_cast<std::size_t>(md.n);
-        if (!(is_finite(st.FH) && is_finite(st.uH) && is_finite(st.vH) && all_finite(st.F))) {
+        if (!sc.finite) {
             std::size_t bad = 0;
             while (bad < n && is_finite(st.F[bad])) ++bad;
             throw NumericalError("non-finite state at step " + std::to_string(st.step) + ", t = " + fmt(t, 6) +
@@ -111,7 +154,7 @@ public:
                                  (bad < n ? fmt(st.F[bad], 6) : std::string("finite")) + ", hammer v = " +
                                  fmt(st.vH, 6));
         }
-        stability(st, t);
+        stability(st, t, sc.k_pair_max);
     }
 
     /// At a frame: the contact radius of every contact against limits.max_radius_ratio; and, when the
@@ -162,12 +205,11 @@ public:
 
 private:
     /// Gershgorin bound per body (timestep_eq19.hpp): \f$\lambda_i = 2 (k_i + k_{i+1}) / m\f$.
-    void stability(const ChainState<S>& st, double t)
+    /// \p kmax: StepScan::k_pair_max.
+    void stability(const ChainState<S>& st, double t, const S& kmax)
     {
         const ChainModel<S>& md = r_.model;
-        const std::size_t n = static_cast<std::size_t>(md.n);
         const S* k = st.k_rep.data();
-        const S kmax = max_of<MaxOp::sum>(k, k + 1, n);
         S lam = gershgorin_lambda(kmax, md.m);
         if (md.hammer) lam = std::max(lam, gershgorin_lambda(st.k_rep[0], md.M));
         step_margin_ = INFINITY;
@@ -211,21 +253,31 @@ public:
         e_scale_ = std::max(1e-300, to_double(ke0_));
     }
 
-    /// The trapezoid work of one half of the step. The sum over the particles is taken in four
-    /// interleaved partial sums (i mod 4), added pairwise: a fixed order, the same on every machine, with
-    /// four independent chains of additions instead of one.
+    /// The trapezoid work of one half of the step: add_half_step() of power_sum().
     void probe(const ChainState<S>& s)
     {
-        using std::abs;
-        const std::size_t n = static_cast<std::size_t>(md_.n);
-        const S* F = s.F.data();
-        const S* v = s.v.data();
+        add_half_step(power_sum(s.F.data(), s.v.data(), static_cast<std::size_t>(md_.n)), s);
+    }
+
+    /// \f$\sum_i F_i v_i\f$ over the particles, in four interleaved partial sums (\f$i \bmod 4\f$) added
+    /// pairwise: a fixed order, the same on every machine, with four independent chains of additions.
+    /// (The fast backend accumulates the same four partial sums inside its own loop.)
+    static S power_sum(const S* F, const S* v, std::size_t n)
+    {
         S p[4] = {S(0), S(0), S(0), S(0)};
         std::size_t i = 0;
         for (; i + 4 <= n; i += 4)
             for (std::size_t l = 0; l < 4; ++l) p[l] += F[i + l] * v[i + l];
         for (std::size_t l = 0; i < n; ++i, ++l) p[l] += F[i] * v[i];
-        S acc = (p[0] + p[1]) + (p[2] + p[3]);
+        return (p[0] + p[1]) + (p[2] + p[3]);
+    }
+
+    /// The trapezoid work of one half of the step from the particles' power sum \p particles
+    /// (power_sum() of the half-step velocities) and the hammer's.
+    void add_half_step(const S& particles, const ChainState<S>& s)
+    {
+        using std::abs;
+        S acc = particles;
         if (md_.hammer) acc += s.FH * s.vH;
         acc *= md_.dt / S(2);
         w_trap_ += acc;
@@ -300,7 +352,8 @@ public:
     {
     }
 
-    void step(const ChainState<S>& st, double t)
+    /// After a step; \p front: StepScan::front.
+    void step(const ChainState<S>& st, double t, std::size_t front)
     {
         const ChainModel<S>& md = r_.model;
         const double dt = to_double(md.dt);
@@ -311,7 +364,7 @@ public:
             half_cycles_at_stop_ = ft_.half_cycles;
         }
         vH_prev_ = vH;
-        front_ = front_of(st);
+        front_ = static_cast<int>(front);
         if (!stopped_ || !md.hammer) {
             if (ft_.half_cycles == 0) mid_force_.push_back(to_double(st.F[mid_]));
             // "When the shock hits the dead end": the front at its farthest in the first half cycle.
@@ -328,6 +381,9 @@ public:
             if (kh > S(0)) ke_ratio_max_ = std::max(ke_ratio_max_, to_double(kp / kh));
         }
     }
+
+    /// After a step, with the front found here (a driver without a StepScan).
+    void step(const ChainState<S>& st, double t) { step(st, t, first_abs_max(st.F.data(), st.F.size())); }
 
     /// The front of the last step (0-based particle index).
     int front() const { return front_; }
@@ -357,19 +413,6 @@ public:
     }
 
 private:
-    /// The first particle with the largest \f$|\bar F_i|\f$ (the state is finite: NumericalGuards).
-    int front_of(const ChainState<S>& s) const
-    {
-        using std::abs;
-        const S* F = s.F.data();
-        const std::size_t n = s.F.size();
-        const S m = max_of<MaxOp::abs>(F, F, n);
-        std::size_t first = n - 1;  // the smallest i with |F_i| = m: the same in any order (`omp simd`)
-#pragma omp simd reduction(min : first)
-        for (std::size_t i = 0; i < n; ++i) first = abs(F[i]) == m ? std::min(first, i) : first;
-        return static_cast<int>(first);
-    }
-
     const RunSetup<S>& r_;
     S keh0_;
     FrontTracker ft_;
@@ -384,10 +427,10 @@ private:
 /// The largest contact force and the largest hammer displacement (the compaction).
 template <class S> class Extremes {
 public:
-    void step(const ChainState<S>& st)
+    /// After a step; \p f_max: StepScan::f_max.
+    void step(const ChainState<S>& st, const S& f_max)
     {
-        const S* f = st.f.data();
-        max_force_ = std::max(max_force_, to_double(max_of<MaxOp::value>(f, f, st.f.size())));
+        max_force_ = std::max(max_force_, to_double(f_max));
         max_compaction_ = std::max(max_compaction_, to_double(st.uH));
     }
     void finish(RunSummary& out) const

@@ -5,6 +5,7 @@
 /// I/O: frames go to a callback. `shockchain run` and `shockchain bench` both call simulate().
 
 #include "shockchain/fast/chain_kernel.hpp"
+#include "shockchain/fast/fused_step.hpp"
 #include "shockchain/observers.hpp"
 #include "shockchain/scene_setup.hpp"
 
@@ -33,15 +34,29 @@ template <class S> using FrameSink = std::function<void(const ChainModel<S>&, co
 /// Called now and then with the fraction done.
 using Progress = std::function<void(double)>;
 
-/// \p steps steps of verlet_step() with backend \p Backend, \p observe(st, switched) after each:
-/// the integrate loop, in the manner of Boost.Odeint's integrate_n_steps with an observer.
-/// \p probe is the energy audit's hook inside the step (EnergyAudit::probe()).
-template <class Backend, class S, class Probe, class Observe>
-void integrate_steps(const ChainModel<S>& md, ChainState<S>& st, long long steps, Probe&& probe, Observe&& observe)
+/// One step of backend \p Backend: verlet_step() with \p audit's probe inside it (EnergyAudit::probe()),
+/// then the StepScan \p sc of the new state. The fast backend does both in its own loops for the chains
+/// it takes (fast/fused_step.hpp). Returns whether the hydraulic force was removed in this step.
+template <class Backend, class S>
+bool step_and_scan(const ChainModel<S>& md, ChainState<S>& st, EnergyAudit<S>& audit, StepScan<S>& sc)
 {
+    if constexpr (std::is_same_v<Backend, fast::Backend>)
+        if (fast::fused_step_applies(md)) return fast::fused_step(md, st, audit, sc);
+    const bool switched = verlet_step<true, Backend>(md, st, [&](const ChainState<S>& s) { audit.probe(s); });
+    sc = scan_step(md, st);
+    return switched;
+}
+
+/// \p steps steps of step_and_scan() with backend \p Backend, \p observe(st, switched, scan) after each:
+/// the integrate loop, in the manner of Boost.Odeint's integrate_n_steps with an observer.
+template <class Backend, class S, class Observe>
+void integrate_steps(const ChainModel<S>& md, ChainState<S>& st, long long steps, EnergyAudit<S>& audit,
+                     Observe&& observe)
+{
+    StepScan<S> sc;
     for (long long k = 0; k < steps; ++k) {
-        const bool switched = verlet_step<true, Backend>(md, st, probe);
-        observe(st, switched);
+        const bool switched = step_and_scan<Backend>(md, st, audit, sc);
+        observe(st, switched, sc);
     }
 }
 
@@ -95,13 +110,21 @@ RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::a
     frame(0.0, 0);
     const auto t0 = std::chrono::steady_clock::now();
     auto last_progress = t0;
-    const auto observe = [&](const ChainState<S>& s, bool switched) {
+    const auto observe = [&](const ChainState<S>& s, bool switched, const StepScan<S>& sc) {
         const long long k = s.step;
         const double t = dt * static_cast<double>(k);
-        guards.step(s, t);
-        extremes.step(s);
+        try {
+            guards.step(s, t, sc);
+        } catch (const NumericalError&) {
+            // The error names a contact's regime: with the histories current (the fast backend defers
+            // them, sync_histories()), the same check throws the reference's message.
+            Backend::sync_histories(md, st);
+            guards.step(s, t, sc);
+            throw;
+        }
+        extremes.step(s, sc.f_max);
         energy.step(s, switched);
-        shock.step(s, t);
+        shock.step(s, t, sc.front);
         if (k % r.out_every == 0 || k == r.steps) frame(t, shock.front());
         if ((k & 4095) == 0) {
             if (interrupted && interrupted->load()) throw IoError("interrupted by a signal; no output written");
@@ -112,7 +135,7 @@ RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::a
             }
         }
     };
-    integrate_steps<Backend>(md, st, r.steps, [&](const ChainState<S>& s) { energy.probe(s); }, observe);
+    integrate_steps<Backend>(md, st, r.steps, energy, observe);
     const auto t1 = std::chrono::steady_clock::now();
     out.wall_time_s = std::chrono::duration<double>(t1 - t0).count();
     out.contact_steps_per_s = static_cast<double>(out.contacts) * static_cast<double>(r.steps) / out.wall_time_s;

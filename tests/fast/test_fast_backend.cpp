@@ -604,3 +604,38 @@ TEST_CASE("fast and reference backends: the same summary and frames on the paper
     const RunSummary s = simulate<double>(BackendKind::fast, make_setup<double>(sc), nullptr, nullptr, nullptr);
     CHECK(std::isfinite(s.hammer_stop_time_s));  // the switch-off happened within the run
 }
+
+namespace {
+/// The message of the NumericalError that simulate() with \p b throws on \p sc ("" if none).
+std::string run_error(BackendKind b, const Scene& sc)
+{
+    const RunSetup<double> setup = make_setup<double>(sc);
+    try {
+        simulate<double>(b, setup, {}, nullptr, {});
+    } catch (const NumericalError& e) {
+        return e.what();
+    }
+    return "";
+}
+} // namespace
+
+TEST_CASE("fast and reference backends: the same guard error, at the same step, on the Hertz chain", "[property]")
+{
+    // The fast backend's fused step computes the guards' inputs (StepScan: the largest k_i + k_{i+1},
+    // finiteness) in its own loop: a run that breaks the stability limit must stop at the same step with
+    // the same message. The scene's smallest stability margin at dt = 2.3 ns is 31.9 (its summary.json),
+    // a critical step of about 7.3e-8 s at the pulse peak: dt = 1.2e-7 s is above it (not at t = 0, when
+    // no contact is stiff yet, so the error comes from a step of the loop).
+    Scene sc = Scene::from_file(paths::hertz_chain);
+    sc.set("time.dt_s=1.2e-7");
+    const std::string ref = run_error(BackendKind::reference, sc);
+    CHECK(ref.find("stability limit exceeded at step") != std::string::npos);
+    CHECK(run_error(BackendKind::fast, sc) == ref);
+    // A non-finite state: an impact velocity that overflows the kinetic energy's square.
+    sc.set("time.dt_s=2.3e-9");
+    sc.set("chain.first_velocity_m_per_s=1e200");
+    const std::string ref2 = run_error(BackendKind::reference, sc);
+    INFO(ref2);
+    CHECK(!ref2.empty());
+    CHECK(run_error(BackendKind::fast, sc) == ref2);
+}
