@@ -58,6 +58,25 @@ NetScan<S> net_forces_scan(const S* __restrict f, const S* __restrict k, S* __re
     return {f_max, k_max, a_max, z};
 }
 
+/// The first \f$i\f$ with \f$|x_i| = m\f$, \p n - 1 if none: first_abs_max() given the maximum, searched
+/// in blocks of eight that are tested in vector instructions.
+template <class S> std::size_t first_abs_equal(const S* x, std::size_t n, const S& m)
+{
+    using std::abs;
+    std::size_t i = 0;
+    if constexpr (std::is_floating_point_v<S>) {
+        for (; i + 8 <= n; i += 8) {
+            int hits = 0;
+#pragma omp simd reduction(+ : hits)
+            for (std::size_t l = 0; l < 8; ++l) hits += abs(x[i + l]) == m;
+            if (hits) break;
+        }
+    }
+    for (; i + 1 < n; ++i)
+        if (abs(x[i]) == m) return i;
+    return n - 1;
+}
+
 /// One step of the chain \p md (hertz_loop()), as verlet_step<true>() with \p audit's probe, followed by
 /// scan_step() into \p sc. Returns whether the hydraulic force was removed in this step.
 template <class S> bool fused_step(const ChainModel<S>& md, ChainState<S>& st, EnergyAudit<S>& audit, StepScan<S>& sc)
@@ -97,9 +116,7 @@ template <class S> bool fused_step(const ChainModel<S>& md, ChainState<S>& st, E
     sc.finite = ns.zero == S(0) && is_finite(st.FH) && is_finite(st.uH) && is_finite(st.vH);
     sc.k_pair_max = ns.k_max;
     sc.f_max = ns.f_max;
-    std::size_t front = 0;  // first_abs_max(): the first i with |F_i| = a_max (n - 1 if none)
-    while (front + 1 < n && !(abs(F[front]) == ns.a_max)) ++front;
-    sc.front = front;
+    sc.front = first_abs_equal(F, n, ns.a_max);
     return switched;
 }
 
