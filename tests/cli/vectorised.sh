@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The fast backend's Hertz loop for double is vectorised in this build: the machine code of
 # fast::Backend::particle_contact_forces<Monitor, double> (src/shockchain/fast/chain_kernel.hpp) contains
-# packed square roots (vsqrtpd), not scalar ones only. The loop is written without branches so that the
+# packed square roots (vsqrtpd), not scalar ones only (and so does fast::fused_step<double>, fast/fused_step.hpp,
+# the whole step of the Hertz chain, which takes the same loop). The loop is written without branches so that the
 # compiler can vectorise it (that is what the fast backend is for: the same bits as the reference, tested
 # in tests/fast/, at a higher speed), and no bit-level test can see whether it did, hence this check on the
 # machine code. The function is usually inlined into its caller, so the check reads every out-of-line
 # function of the binary whose name holds the fast backend's double instantiation
-# (`shockchain::fast::Backend` with `double`): the Hertz loop is in one of them if it is anywhere. As a
+# (`shockchain::fast::` with `double`): the Hertz loop is in one of them if it is anywhere. As a
 # control, the reference backend's double functions (the same driver and observers, update() per contact)
 # must have none, so that the packed square roots found are the Hertz loop's.
 # g++ 12 vectorises it for AVX-512 targets, and for AVX and AVX2 targets with -fno-trapping-math, which
@@ -38,16 +39,16 @@ with_packed_sqrt() {
                              on && /[ \t]v?sqrtpd[ \t]/ { print name; on = 0 }' "$asm"
 }
 checks=$((checks + 1))
-if [ -z "$(functions_of fast::Backend)" ]; then
-  echo "FAIL: no function of shockchain::fast::Backend in double found in $bin (renamed or not instantiated)"
+if [ -z "$(functions_of fast::)" ]; then
+  echo "FAIL: no function of shockchain::fast:: in double found in $bin (renamed or not instantiated)"
   fails=$((fails + 1))
 else
-  packed=$(with_packed_sqrt fast::Backend)
+  packed=$(with_packed_sqrt fast::)
   if [ -n "$packed" ]; then
     echo "ok: packed square roots in $(head -1 <<< "$packed" | cut -c1-160)"
   else
     echo "FAIL: no packed square root in the fast backend's double functions: the Hertz loop is not vectorised"
-    functions_of fast::Backend | cut -c1-160 | head -5
+    functions_of fast:: | cut -c1-160 | head -5
     fails=$((fails + 1))
   fi
 fi
