@@ -71,7 +71,7 @@ shockchain_lammps_check_headers("${_src}" "${_lib}" "${LAMMPS_VERSION}" "${_inc}
 message(STATUS "shockchain-lmp: LAMMPS ${_hstr} (${_lib}), source headers ${_src}/src")
 
 function(shockchain_lmp_target name)
-  add_executable(${name} main.cpp pair_shockchain.cpp)
+  add_executable(${name} main.cpp pair_shockchain.cpp fix_shockchain_wall.cpp)
   target_include_directories(${name} SYSTEM PRIVATE "${_src}/src")
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE LAMMPS::lammps shockchain_core shockchain_warnings)

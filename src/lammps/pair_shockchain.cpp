@@ -131,18 +131,6 @@ void PairShockchain::allocate()
     maxrad.assign(static_cast<std::size_t>(n + 1), 0.0);
 }
 
-namespace {
-double positive_number(const char* text, const std::string& what, bool allow_zero, Error* error)
-{
-    char* end = nullptr;
-    const double v = std::strtod(text, &end);
-    const bool ok = end != text && *end == '\0' && std::isfinite(v) && (allow_zero ? v >= 0.0 : v > 0.0);
-    if (!ok)
-        error->all(FLERR, what + " = " + text + ": must be a number in " + (allow_zero ? "[0, inf)" : "(0, inf)"));
-    return v;
-}
-} // namespace
-
 void PairShockchain::settings(int narg, char** arg)
 {
     // Under pair hybrid (force->pair is the hybrid style while it sets up its sub-styles): the
@@ -151,11 +139,7 @@ void PairShockchain::settings(int narg, char** arg)
     // pair/local crashes. Without extra values single() still gives the force and the energy.
     // Every call starts from the defaults: LAMMPS calls settings() again on the same instance when a
     // deck repeats `pair_style shockchain` (the per-contact history is kept then).
-    yield_rule = sc::YieldRule::repulsive_force;
-    adhesion_radius = sc::AdhesionRadius::branch;
-    model = sc::ContactModel::elastoplastic;
-    c2 = 1.43;
-    p0_over_sigma_y = 3.0;
+    opts = sc::lammps::LawOptions{};
     ledger = false;
     if (force->pair != this) {
         single_extra = 0;
@@ -167,30 +151,11 @@ void PairShockchain::settings(int narg, char** arg)
         const std::string key = arg[k];
         if (k + 1 >= narg) error->all(FLERR, "pair_style shockchain: keyword '" + key + "' needs a value");
         const std::string val = arg[k + 1];
-        const auto bad = [&](const std::string& range) {
-            error->all(FLERR, "pair_style shockchain: " + key + " = " + val + ": valid values are " + range);
-        };
-        if (key == "yield_rule") {
-            if (val == "repulsive_force") yield_rule = sc::YieldRule::repulsive_force;
-            else if (val == "net_force") yield_rule = sc::YieldRule::net_force;
-            else bad("repulsive_force, net_force");
-        } else if (key == "adhesion_radius") {
-            if (val == "branch") adhesion_radius = sc::AdhesionRadius::branch;
-            else if (val == "plastic") adhesion_radius = sc::AdhesionRadius::plastic;
-            else bad("branch, plastic");
-        } else if (key == "model") {
-            if (val == "elastoplastic") model = sc::ContactModel::elastoplastic;
-            else if (val == "hertz") model = sc::ContactModel::hertz;
-            else if (val == "plastic_linear") model = sc::ContactModel::plastic_linear;
-            else bad("elastoplastic, hertz, plastic_linear");
-        } else if (key == "ledger") {
+        if (opts.parse("pair_style shockchain", key, arg[k + 1], error)) continue;
+        if (key == "ledger") {
             if (val == "yes") ledger = true;
             else if (val == "no") ledger = false;
-            else bad("yes, no");
-        } else if (key == "c2") {
-            c2 = positive_number(arg[k + 1], "pair_style shockchain: c2", false, error);
-        } else if (key == "p0_over_sigma_y") {
-            p0_over_sigma_y = positive_number(arg[k + 1], "pair_style shockchain: p0_over_sigma_y", false, error);
+            else error->all(FLERR, "pair_style shockchain: " + key + " = " + val + ": valid values are yes, no");
         } else {
             error->all(FLERR, "pair_style shockchain: unknown keyword '" + key +
                                   "'; valid keywords are yield_rule, adhesion_radius, c2, p0_over_sigma_y, model, "
@@ -209,10 +174,10 @@ void PairShockchain::coeff(int narg, char** arg)
     utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
     utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
     Coeff c;
-    c.E_star = positive_number(arg[2], "pair_coeff shockchain: E_star_Pa", false, error);
-    c.sigma_y = positive_number(arg[3], "pair_coeff shockchain: yield_stress_Pa", false, error);
-    c.w = positive_number(arg[4], "pair_coeff shockchain: work_J_per_m2", true, error);
-    if (narg == 6) c.R0 = positive_number(arg[5], "pair_coeff shockchain: R0_m", false, error);
+    c.E_star = sc::lammps::positive_number(arg[2], "pair_coeff shockchain: E_star_Pa", false, error);
+    c.sigma_y = sc::lammps::positive_number(arg[3], "pair_coeff shockchain: yield_stress_Pa", false, error);
+    c.w = sc::lammps::positive_number(arg[4], "pair_coeff shockchain: work_J_per_m2", true, error);
+    if (narg == 6) c.R0 = sc::lammps::positive_number(arg[5], "pair_coeff shockchain: R0_m", false, error);
     int count = 0;
     for (int i = ilo; i <= ihi; i++)
         for (int j = std::max(jlo, i); j <= jhi; j++) {
@@ -223,34 +188,12 @@ void PairShockchain::coeff(int narg, char** arg)
     if (count == 0) error->all(FLERR, "pair_coeff shockchain: no type pair in the given ranges");
 }
 
-sc::ContactParams<double> PairShockchain::params(const Coeff& c, double R0) const
-{
-    sc::ContactParams<double> p;
-    p.E_star = c.E_star;
-    p.R0 = R0;
-    p.sigma_y = c.sigma_y;
-    p.c2 = c2;
-    p.p0 = p0_over_sigma_y * c.sigma_y;  // p0 = 3 sigma_y (after eq. (11)), as shockchain::make_pair()
-    p.w = c.w;
-    p.adhesion = c.w > 0.0;
-    p.model = model;
-    p.yield_rule = yield_rule;
-    p.adhesion_radius = adhesion_radius;
-    return p;
-}
-
-/// Eq. (11): fully elastic unloading needs chi < 1 at the yield overlap (the scene check of
-/// shockchain::make_setup()).
+/// Eq. (11): fully elastic unloading needs chi < 1 at the yield overlap (law_options.hpp).
 void PairShockchain::check_law(const sc::ContactLaw<double>& law, int itype, int jtype, bool all)
 {
-    if (!law.p.adhesion || law.p.model != sc::ContactModel::elastoplastic) return;
-    const double chi = sc::chi_max(law);
-    if (chi < 1.0) return;
-    char num[160];
-    std::snprintf(num, sizeof num, "%.6g >= 1 at the yield overlap (eq. (11), R0 = %.6g m)", chi, law.p.R0);
-    const std::string msg = "pair_coeff " + std::to_string(itype) + " " + std::to_string(jtype) + " shockchain: chi = " +
-                            num + ": fully elastic unloading does not hold; valid range chi < 1 "
-                            "(lower work_J_per_m2 or raise yield_stress_Pa)";
+    const std::string why = sc::lammps::chi_violation(law);
+    if (why.empty()) return;
+    const std::string msg = "pair_coeff " + std::to_string(itype) + " " + std::to_string(jtype) + " shockchain: " + why;
     if (all) error->all(FLERR, msg);
     else error->one(FLERR, msg);
 }
@@ -263,7 +206,7 @@ const sc::ContactLaw<double>& PairShockchain::law_of(int itype, int jtype, doubl
     if (radi == e.ri && radj == e.rj) return e.law;
     e.ri = radi;
     e.rj = radj;
-    e.law = sc::ContactLaw<double>(params(c, sc::r0(radi, radj)));  // eq. (2)
+    e.law = sc::ContactLaw<double>(opts.params(c.E_star, c.sigma_y, c.w, sc::r0(radi, radj)));  // eq. (2)
     check_law(e.law, itype, jtype, false);
     return e.law;
 }
@@ -321,7 +264,7 @@ double PairShockchain::init_one(int i, int j)
     coeffs[ji] = coeffs[ij];
     laws[ij] = LawCache{};
     if (coeffs[ij].R0 > 0.0) {
-        laws[ij].law = sc::ContactLaw<double>(params(coeffs[ij], coeffs[ij].R0));
+        laws[ij].law = sc::ContactLaw<double>(opts.params(coeffs[ij].E_star, coeffs[ij].sigma_y, coeffs[ij].w, coeffs[ij].R0));
         check_law(laws[ij].law, i, j, true);
     }
     laws[ji] = laws[ij];
@@ -471,10 +414,11 @@ double PairShockchain::memory_usage()
 // per-contact histories are written by the FixNeighHistory (per-atom restart data).
 void PairShockchain::write_restart_settings(FILE* fp)
 {
-    const int ints[3] = {static_cast<int>(yield_rule), static_cast<int>(adhesion_radius), static_cast<int>(model)};
+    const int ints[3] = {static_cast<int>(opts.yield_rule), static_cast<int>(opts.adhesion_radius),
+                         static_cast<int>(opts.model)};
     fwrite(ints, sizeof(int), 3, fp);
-    fwrite(&c2, sizeof(double), 1, fp);
-    fwrite(&p0_over_sigma_y, sizeof(double), 1, fp);
+    fwrite(&opts.c2, sizeof(double), 1, fp);
+    fwrite(&opts.p0_over_sigma_y, sizeof(double), 1, fp);
 }
 
 void PairShockchain::read_restart_settings(FILE* fp)
@@ -482,15 +426,15 @@ void PairShockchain::read_restart_settings(FILE* fp)
     int ints[3] = {0, 0, 0};
     if (comm->me == 0) {
         utils::sfread(FLERR, ints, sizeof(int), 3, fp, nullptr, error);
-        utils::sfread(FLERR, &c2, sizeof(double), 1, fp, nullptr, error);
-        utils::sfread(FLERR, &p0_over_sigma_y, sizeof(double), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &opts.c2, sizeof(double), 1, fp, nullptr, error);
+        utils::sfread(FLERR, &opts.p0_over_sigma_y, sizeof(double), 1, fp, nullptr, error);
     }
     MPI_Bcast(ints, 3, MPI_INT, 0, world);
-    MPI_Bcast(&c2, 1, MPI_DOUBLE, 0, world);
-    MPI_Bcast(&p0_over_sigma_y, 1, MPI_DOUBLE, 0, world);
-    yield_rule = static_cast<sc::YieldRule>(ints[0]);
-    adhesion_radius = static_cast<sc::AdhesionRadius>(ints[1]);
-    model = static_cast<sc::ContactModel>(ints[2]);
+    MPI_Bcast(&opts.c2, 1, MPI_DOUBLE, 0, world);
+    MPI_Bcast(&opts.p0_over_sigma_y, 1, MPI_DOUBLE, 0, world);
+    opts.yield_rule = static_cast<sc::YieldRule>(ints[0]);
+    opts.adhesion_radius = static_cast<sc::AdhesionRadius>(ints[1]);
+    opts.model = static_cast<sc::ContactModel>(ints[2]);
 }
 
 void PairShockchain::write_restart(FILE* fp)

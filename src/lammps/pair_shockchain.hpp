@@ -12,6 +12,8 @@
 
 #include "pair.h"
 
+#include "law_options.hpp"
+
 #include "shockchain/contact/regime.hpp"
 
 #include <vector>
@@ -55,17 +57,12 @@ protected:
         shockchain::ContactLaw<double> law;
     };
 
-    shockchain::ContactParams<double> params(const Coeff& c, double R0) const;
     const shockchain::ContactLaw<double>& law_of(int itype, int jtype, double radi, double radj);
     void check_law(const shockchain::ContactLaw<double>& law, int itype, int jtype, bool all);
     void allocate();
 
-    // pair_style settings (the scene keys contact.*)
-    shockchain::YieldRule yield_rule = shockchain::YieldRule::repulsive_force;
-    shockchain::AdhesionRadius adhesion_radius = shockchain::AdhesionRadius::branch;
-    shockchain::ContactModel model = shockchain::ContactModel::elastoplastic;
-    double c2 = 1.43;
-    double p0_over_sigma_y = 3.0;
+    // pair_style settings (the scene keys contact.*; law_options.hpp, shared with fix shockchain/wall)
+    shockchain::lammps::LawOptions opts;
     bool ledger = false;  ///< book the irreversible work of every contact (pvector[3])
 
     std::vector<Coeff> coeffs;    ///< (ntypes + 1)^2, symmetric
