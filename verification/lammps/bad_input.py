@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Bad input to pair style shockchain stops LAMMPS with a message that names the keyword, the value and
+"""Bad input to pair style shockchain and fix shockchain/wall stops LAMMPS with a message that names the keyword, the value and
 the valid range (issue 20). Each case is a two-sphere deck with one bad command; LAMMPS must exit non-zero
 and its log must contain the expected text.
 Usage: bad_input.py SHOCKCHAIN_LMP
@@ -31,6 +31,25 @@ CASES = [
     ("pair_style shockchain", f"pair_coeff 1 1 {E} 146e6 0.5", "All pair coeffs are not set"),
     # eq. (11): chi >= 1 at the yield overlap for a large work of adhesion
     ("pair_style shockchain", f"pair_coeff * * {E} 146e6 50 25e-6", "chi = "),
+]
+# fix shockchain/wall (a zlo wall below the two spheres; the last case touches them)
+PC = f"pair_coeff * * {E} 146e6 0.5\n"
+WALL = "fix w all shockchain/wall"
+CASES += [
+    ("pair_style shockchain", PC + f"{WALL} zmid -1e-4 {E} 146e6 0",
+     "face = zmid: valid values are xlo, xhi, ylo, yhi, zlo, zhi"),
+    ("pair_style shockchain", PC + f"{WALL} zlo abc {E} 146e6 0", "POSITION_m = abc: must be a finite number"),
+    ("pair_style shockchain", PC + f"{WALL} zlo -1e-4 -1 146e6 0", "E_star_Pa = -1: must be a number in (0, inf)"),
+    ("pair_style shockchain", PC + f"{WALL} zlo -1e-4 {E} 146e6 -2", "work_J_per_m2 = -2: must be a number in [0, inf)"),
+    ("pair_style shockchain", PC + f"{WALL} zlo -1e-4 {E} 146e6 0 velocity x",
+     "velocity = x: must be a finite number"),
+    ("pair_style shockchain", PC + f"{WALL} zlo -1e-4 {E} 146e6 0 yield_rule foo",
+     "yield_rule = foo: valid values are repulsive_force, net_force"),
+    ("pair_style shockchain", PC + f"{WALL} zlo -1e-4 {E} 146e6 0 friction 0.3", "unknown keyword 'friction'"),
+    ("pair_style shockchain", PC + f"{WALL} zlo -1e-4 {E} 146e6 0 c2", "keyword 'c2' needs a value"),
+    ("pair_style shockchain", PC + f"{WALL} zlo -1e-4 {E}", "expected 'fix ID group shockchain/wall"),
+    # eq. (11) for the flat face of a sphere that touches the wall
+    ("pair_style shockchain", PC + f"{WALL} zlo -4e-5 {E} 146e6 50", "chi = "),
 ]
 
 ok = True
