@@ -28,7 +28,15 @@ statistically, not bitwise. The tolerance comes from a control run on 1 rank wit
 1e-17 m (a round-off-sized perturbation): the RMS relative stress difference of 1 against 2 ranks must be at
 most 4 times that of 1 rank against the control (the derivation is printed in the report). The thermo data
 of the runs go to a CSV beside the report.
-Usage: die_compaction.py SHOCKCHAIN_LMP OUT.md OUT.png [--n NX NY NZ] [--ranks 1,2] [--end PHI]
+With --piston, z is not periodic: the packing is made between two elastic walls (fix shockchain/wall model
+hertz), and compacted between a fixed lower wall and an upper wall (the piston) moving down at 20 m/s, both
+fix shockchain/wall with the paper's wall-particle law (E* of aluminium against steel, flat face R0 = R,
+adhesion); x and y stay periodic (frictionless die walls). The solid fraction and the mean stress are then
+those of the volume between the walls (the virial of the pair forces over that volume), the axial stress is
+the piston's force over the cross-section (fix output f_top[1]), and the work W is the piston's (f_top[5]),
+booked against kinetic energy + pe + the pair ledger + the walls' recoverable and irreversible energies
+(f_*[3], f_*[4]).
+Usage: die_compaction.py SHOCKCHAIN_LMP OUT.md OUT.png [--n NX NY NZ] [--ranks 1,2] [--end PHI] [--piston]
 """
 import math
 import os
@@ -55,15 +63,47 @@ V_SPHERES_EST = N / 2 * math.pi / 6 * (100e-6**3 + 80e-6**3)
 Lz_end = V_SPHERES_EST / PHI_END / (nx * A * ny * A)
 STEPS = int(round((Lz0 - Lz_end) / V_PISTON / DT / 100)) * 100
 RELAX_STEPS = 3000
+PISTON = "--piston" in args
 REGIME_NAMES = ["separated", "elastic", "plastic", "unloading", "reloading", "open"]
 
 
 def compaction_deck(perturb=False):
     e_pp = L.f17(P.E_star_pp)
     every_regime = max(100, STEPS // 500 * 100)
+    # --piston: walls at half a lattice spacing beyond the outer sites (52.5 um from their centres), the height
+    # between them nz A as the periodic cell's
+    z_lo, z_hi = -0.5 * A, (nz - 0.5) * A
+    gas_walls = [f"fix gaslo all shockchain/wall zlo {z_lo!r} {e_pp} 146e6 0 model hertz",
+                 f"fix gashi all shockchain/wall zhi {z_hi!r} {e_pp} 146e6 0 model hertz"] if PISTON else []
+    e_ws = L.f17(P.E_star_steel)
+    if PISTON:
+        compaction = [
+            "unfix gaslo", "unfix gashi",
+            f"fix bot all shockchain/wall zlo {z_lo!r} {e_ws} 146e6 0.5",
+            f"fix top all shockchain/wall zhi {z_hi!r} {e_ws} 146e6 0.5 velocity {-V_PISTON!r}",
+            "variable vcell equal lx*ly*(f_top[2]-f_bot[2])",
+            "variable phi equal c_vs/v_vcell",
+            "variable ms equal (c_pv[1]+c_pv[2]+c_pv[3])/3*vol/v_vcell",
+            "variable axial equal -f_top[1]/(lx*ly)",
+            "variable W equal f_top[5]+f_bot[5]",
+            "variable wallE equal f_top[3]+f_top[4]+f_bot[3]+f_bot[4]",
+            "compute pl all pair/local p3 cutoff radius",
+            f"dump reg all local {every_regime} regimes.txt c_pl", "dump_modify reg format float %.0f",
+            "thermo_style custom step time v_phi v_ms v_axial ke pe c_pp[1] c_pp[2] v_W c_pp[4] v_wallE"]
+    else:
+        compaction = [
+            "variable phi equal c_vs/vol", "variable ms equal (c_pv[1]+c_pv[2]+c_pv[3])/3",
+            f"variable pw equal c_pv[3]*lx*ly*{V_PISTON!r}",
+            "fix pwr all ave/time 1 100 100 v_pw ave running",
+            "variable W equal f_pwr*step*dt",
+            f"fix def all deform 1 z vel {-V_PISTON!r} remap x units box",
+            "compute pl all pair/local p3 cutoff radius",
+            f"dump reg all local {every_regime} regimes.txt c_pl", "dump_modify reg format float %.0f",
+            "thermo_style custom step time v_phi v_ms c_pv[3] ke pe c_pp[1] c_pp[2] v_W c_pp[4]"]
     return "\n".join([
-        "units si", "atom_style sphere", "atom_modify map array", "boundary p p p", "newton on",
-        "comm_modify vel yes", f"lattice sc {A!r}", f"region box block 0 {nx} 0 {ny} 0 {nz}", "create_box 2 box",
+        "units si", "atom_style sphere", "atom_modify map array", f"boundary p p {'f' if PISTON else 'p'}", "newton on",
+        "comm_modify vel yes", f"lattice sc {A!r}",
+        f"region box block 0 {nx} 0 {ny} {'-0.5' if PISTON else '0'} {nz - 0.5 if PISTON else nz}", "create_box 2 box",
         "create_atoms 1 box", "set type 1 type/fraction 2 0.5 4321", "set type 1 diameter 100e-6",
         "set type 2 diameter 80e-6", "set type * density 2700",
         f"neighbor {SKIN!r} bin", "neigh_modify every 1 delay 0 check yes", f"timestep {DT!r}",
@@ -71,7 +111,7 @@ def compaction_deck(perturb=False):
         #    `velocity create` is that of 3 N k_B T / 2 = m_total v_rms^2 / 2
         "variable vrms equal 20.0", "variable T0 equal mass(all)*v_vrms*v_vrms/(3*count(all)*1.380649e-23)",
         "velocity all create ${T0} 4321 dist gaussian mom yes",
-        "pair_style shockchain model hertz", f"pair_coeff * * {e_pp} 146e6 0",
+        "pair_style shockchain model hertz", f"pair_coeff * * {e_pp} 146e6 0", *gas_walls,
         "fix 1 all nve", "thermo 1000", f"run {GAS_STEPS}",
         # the gas's overlaps relaxed (viscous damping, Hertz repels until every pair is apart), so that the
         # elastoplastic law starts from untouched spheres at rest
@@ -85,14 +125,7 @@ def compaction_deck(perturb=False):
         "compute rad all property/atom radius",
         "variable v4 atom 4.0/3.0*PI*c_rad^3", "compute vs all reduce sum v_v4",
         "compute pv all pressure NULL virial", "compute pp all pair shockchain",
-        "variable phi equal c_vs/vol", "variable ms equal (c_pv[1]+c_pv[2]+c_pv[3])/3",
-        f"variable pw equal c_pv[3]*lx*ly*{V_PISTON!r}",
-        "fix pwr all ave/time 1 100 100 v_pw ave running",
-        "variable W equal f_pwr*step*dt",
-        f"fix def all deform 1 z vel {-V_PISTON!r} remap x units box",
-        "compute pl all pair/local p3 cutoff radius",
-        f"dump reg all local {every_regime} regimes.txt c_pl", "dump_modify reg format float %.0f",
-        "thermo_style custom step time v_phi v_ms c_pv[3] ke pe c_pp[1] c_pp[2] v_W c_pp[4]",
+        *compaction,
         "thermo_modify format float %.10g norm no", "thermo 100",
         f"run {STEPS}", ""])
 
@@ -150,13 +183,16 @@ for nr in ranks + (["control"] if len(ranks) > 1 else []):
 # columns: step time phi ms pzz ke pe diss adh W
 base = runs[ranks[0]]["thermo"]
 lines = ["<!-- generated by verification/lammps/die_compaction.py; do not edit -->",
-         "Command: `/usr/bin/python3 verification/lammps/die_compaction.py build/src/lammps/shockchain-lmp "
-         "docs/verification/lammps_die_compaction.md docs/verification/lammps_die_compaction.png`  ",
+         "Command: `/usr/bin/python3 verification/lammps/die_compaction.py build/src/lammps/shockchain-lmp " +
+         ("docs/verification/lammps_die_compaction.md docs/verification/lammps_die_compaction.png`  " if not PISTON else
+          "OUT.md OUT.png " + " ".join(args) + "`  "),
          f"Machine: {L.machine()}, Debian 12, LAMMPS 29 Sep 2021 Update 2. {N} spheres "
          f"({nx} x {ny} x {nz} lattice sites), dt = {DT:g} s, {GAS_STEPS} gas steps, {STEPS} compaction steps "
-         f"at {V_PISTON:g} m/s to solid fraction ~{PHI_END:g}. Frictionless, normal force only.", ""]
+         f"at {V_PISTON:g} m/s to solid fraction ~{PHI_END:g}. Frictionless, normal force only."
+         + (" Compacted by a moving wall (fix shockchain/wall, --piston): z not periodic." if PISTON else ""), ""]
 lines += ["### Mean stress against solid fraction (1 rank)", "",
-          "| solid fraction | mean stress [MPa] | axial stress [MPa] |", "|---|---|---|"]
+          f"| solid fraction | mean stress [MPa] | axial stress{' (piston force / area)' if PISTON else ''} [MPa] |",
+          "|---|---|---|"]
 last_phi = -1
 for r in base:
     if r[2] >= last_phi + 0.025:
@@ -172,13 +208,18 @@ for step, counts in runs[ranks[0]]["regimes"]:
     lines.append(f"| {step} | {phi_at.get(step, float('nan')):.3f} | {n} | {fr} |")
 end = base[-1]
 ke, pe, diss, adh, W, booked = end[5], end[6], end[7], end[8], end[9], end[10]
-resid = W - (ke + pe + booked)
+wall_e = end[11] if PISTON else 0.0  # the walls' recoverable and irreversible energies (fix shockchain/wall)
+resid = W - (ke + pe + booked + wall_e)
 lines += ["", "### Energy bookkeeping at the end (1 rank)", "",
           "| term | J |", "|---|---|",
-          f"| work of the cell deformation W | {W:.6g} |", f"| kinetic energy | {ke:.6g} |",
+          f"| work of the {'piston (f_top[5])' if PISTON else 'cell deformation'} W | {W:.6g} |",
+          f"| kinetic energy | {ke:.6g} |",
           f"| recoverable contact energy (pe) | {pe:.6g} |",
           f"| irreversible work of all contacts since the start (ledger, c_pp[4]) | {booked:.6g} |",
-          f"| residual W - (kinetic + pe + irreversible) | {resid:.3g} ({abs(resid) / W:.2e} of W) |",
+          *([f"| recoverable + irreversible energy of the sphere-wall contacts (f_top[3..4], f_bot[3..4]) | {wall_e:.6g} |"]
+            if PISTON else []),
+          f"| residual W - (kinetic + pe + irreversible{' + walls' if PISTON else ''}) | {resid:.3g} "
+          f"({abs(resid) / W:.2e} of W) |",
           f"| of which, contacts in the lists now: plastic dissipation | {diss:.6g} |",
           f"| of which, contacts in the lists now: adhesion work | {adh:.6g} |",
           f"| irreversible work of contacts whose history was dropped (ledger - current) | "
