@@ -46,9 +46,9 @@ add_test(NAME lammps_plain_paper_deck_matches_shockchain_run
 set_tests_properties(lammps_plain_paper_deck_matches_shockchain_run PROPERTIES LABELS "lammps;slow" TIMEOUT 600)
 # Fix shockchain/wall: a sphere against the wall (path, restitution, the piston's work) and 8 spheres on 1 and
 # 2 ranks and across a restart file.
-add_test(NAME lammps_wall_matches_shockchain_contact_and_closed_form_restitution
+add_test(NAME lammps_wall_matches_shockchain_contact_and_closed_form_restitution                 # [10 s]
          COMMAND ${_py} ${_src}/wall.py $<TARGET_FILE:shockchain-lmp> $<TARGET_FILE:shockchain> ${_bin}/wall.md)
-add_test(NAME lammps_wall_identical_on_1_2_ranks_and_across_restart
+add_test(NAME lammps_wall_identical_on_1_2_ranks_and_across_restart                              # [4 s]
          COMMAND ${_py} ${_src}/wall_ranks.py $<TARGET_FILE:shockchain-lmp> ${_bin}/wall_ranks.md)
 set_tests_properties(lammps_wall_matches_shockchain_contact_and_closed_form_restitution
                      lammps_wall_identical_on_1_2_ranks_and_across_restart PROPERTIES LABELS "lammps" TIMEOUT 300)

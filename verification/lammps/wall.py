@@ -22,7 +22,8 @@
    the impact energy (the same O(dt^2) error: KE_end/KE_0 = e^2, so an error d in e is 2 e d <= 2 x 5e-6).
 3. The piston's work: a free sphere at rest hit by the zlo wall moving at 2 m/s (plastic impact). After
    separation, the work of the wall f_ID[5] (trapezoidal in time) must equal the sphere's kinetic energy
-   plus the irreversible work f_ID[4] to 1e-5 of the work, the same O(dt^2) bound.
+   plus the irreversible work f_ID[4] to 1e-5 of the work, the same O(dt^2) bound; in the wall's frame the
+   impact is that of item 2 at 2 m/s, so (v_after - V) / V must be its closed-form e to 5e-6.
 Usage: wall.py path/to/shockchain-lmp path/to/shockchain out.md
 """
 import csv
@@ -182,7 +183,10 @@ V_HIT = 2.0
 pr = free_run(0.0, V_HIT, 0.0025)
 ke_end = 0.5 * m * pr["vz"] ** 2
 w_res = abs(pr["work"] - ke_end - pr["irr"]) / pr["work"]
-piston_ok = w_res < 1e-5 and pr["vz"] > V_HIT and pr["irr"] > 0 and pr["force"] == 0.0
+# In the wall's frame the sphere meets it at V_HIT and leaves at vz - V_HIT: the restitution of item 2.
+e_rel = pr["vz"] / V_HIT - 1
+e_rel_err = abs(e_rel - e_theory(V_HIT))
+piston_ok = w_res < 1e-5 and e_rel_err < 5e-6 and pr["irr"] > 0 and pr["force"] == 0.0
 ok &= piston_ok
 
 lines = ["# LAMMPS fix shockchain/wall against shockchain (issue 20)", "",
@@ -209,7 +213,8 @@ for v, e_th, e1, e4, err1, err4, ratio, e_res, r_ok in rest_rows:
     lines.append(f"| {v:g} | {e_th:.9f} | {e1:.9f} | {e4:.9f} | {err1:.2e} | {err4:.2e} | {ratio:.1f} | {e_res:.2e} | "
                  f"{'PASS' if r_ok else 'FAIL'} |")
 lines += ["", f"## The piston's work: a sphere at rest hit by the wall moving at {V_HIT:g} m/s (f_t = 0.0025)", "",
-          f"Sphere speed after separation {pr['vz']:.9g} m/s (e relative to the wall {pr['vz'] / V_HIT - 1:.6f}); "
+          f"Sphere speed after separation {pr['vz']:.9g} m/s (e relative to the wall {e_rel:.9f}, closed form "
+          f"{e_theory(V_HIT):.9f}, error {e_rel_err:.2e}, tolerance 5e-6); "
           f"work of the wall f_ID[5] = {pr['work']:.9e} J; kinetic energy {ke_end:.9e} J; irreversible work "
           f"f_ID[4] = {pr['irr']:.9e} J; residual {w_res:.2e} of the work (tolerance 1e-5): "
           f"**{'PASS' if piston_ok else 'FAIL'}**", "",
