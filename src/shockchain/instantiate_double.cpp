@@ -1,6 +1,7 @@
 /// \file
-/// The run driver and the scene layer compiled for double (declared `extern template` in simulate.hpp, so
-/// that each scalar type is compiled once, in its own translation unit).
+/// The run driver, the events integrator and the scene layer compiled for double (declared `extern template`
+/// in simulate.hpp and events/events_api.hpp, so that each scalar type is compiled once, in its own
+/// translation unit).
 #include "shockchain/events/simulate_events.hpp"
 #include "shockchain/simulate.hpp"
 
@@ -8,4 +9,7 @@ namespace shockchain {
 template RunSetup<double> make_setup<double>(const Scene&);
 template RunSummary simulate<double>(BackendKind, const RunSetup<double>&, const FrameSink<double>&, const std::atomic<bool>*,
                                   const Progress&);
+template events::EventsStats<double> events::integrate_events<double>(const ChainModel<double>&, events::EventsState<double>&, double, double,
+                                                                  double, const std::type_identity_t<events::EventsObserver<double>>&,
+                                                                  const events::EventsOptions<double>&);
 } // namespace shockchain

@@ -1,6 +1,7 @@
 /// \file
-/// The run driver and the scene layer compiled for float128 (declared `extern template` in simulate.hpp, so
-/// that each scalar type is compiled once, in its own translation unit).
+/// The run driver, the events integrator and the scene layer compiled for float128 (declared `extern template`
+/// in simulate.hpp and events/events_api.hpp, so that each scalar type is compiled once, in its own
+/// translation unit).
 #include "shockchain/events/simulate_events.hpp"
 #include "shockchain/simulate.hpp"
 
@@ -8,4 +9,7 @@ namespace shockchain {
 template RunSetup<float128> make_setup<float128>(const Scene&);
 template RunSummary simulate<float128>(BackendKind, const RunSetup<float128>&, const FrameSink<float128>&, const std::atomic<bool>*,
                                   const Progress&);
+template events::EventsStats<float128> events::integrate_events<float128>(const ChainModel<float128>&, events::EventsState<float128>&, float128, float128,
+                                                                  float128, const std::type_identity_t<events::EventsObserver<float128>>&,
+                                                                  const events::EventsOptions<float128>&);
 } // namespace shockchain

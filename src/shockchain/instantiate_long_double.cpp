@@ -1,6 +1,7 @@
 /// \file
-/// The run driver and the scene layer compiled for long double (declared `extern template` in simulate.hpp, so
-/// that each scalar type is compiled once, in its own translation unit).
+/// The run driver, the events integrator and the scene layer compiled for long double (declared `extern template`
+/// in simulate.hpp and events/events_api.hpp, so that each scalar type is compiled once, in its own
+/// translation unit).
 #include "shockchain/events/simulate_events.hpp"
 #include "shockchain/simulate.hpp"
 
@@ -8,4 +9,7 @@ namespace shockchain {
 template RunSetup<long double> make_setup<long double>(const Scene&);
 template RunSummary simulate<long double>(BackendKind, const RunSetup<long double>&, const FrameSink<long double>&, const std::atomic<bool>*,
                                   const Progress&);
+template events::EventsStats<long double> events::integrate_events<long double>(const ChainModel<long double>&, events::EventsState<long double>&, long double, long double,
+                                                                  long double, const std::type_identity_t<events::EventsObserver<long double>>&,
+                                                                  const events::EventsOptions<long double>&);
 } // namespace shockchain

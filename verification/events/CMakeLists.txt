@@ -1,6 +1,6 @@
 # Events integrator (src/shockchain/events/, docs/events.md): the study tool and its checks.
 add_executable(events_run events_run.cpp)
-target_link_libraries(events_run PRIVATE shockchain_lib GSL::gsl shockchain_warnings)
+target_link_libraries(events_run PRIVATE shockchain_lib shockchain_events_gsl shockchain_warnings)
 add_dependencies(events_run shockchain_version)  # the provenance header names the build
 
 # Golden trajectories (verification/reference/events/): the pair rebuilt in every run; the paper scene's

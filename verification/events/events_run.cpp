@@ -10,8 +10,8 @@
 // compaction) and the wall time of the integration alone. --forces writes the contact forces at every
 // sample time (columns time_s, f0_N .. fN_N) with the digits of the precision.
 
+#include "shockchain/events/events_api.hpp"
 #include "shockchain/events/gsl_events.hpp"
-#include "shockchain/events/integrate_events.hpp"
 #include "shockchain/scene.hpp"
 #include "shockchain/simulate.hpp"
 #include "shockchain/stability_exact.hpp"
@@ -25,6 +25,13 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+// Both integrators are compiled once, not here: integrate_events() per scalar in shockchain_lib
+// (events_api.hpp), integrate_events_gsl() for the type-erased observer in shockchain_events_gsl.
+extern template shockchain::events::EventsStats<double>
+shockchain::events::integrate_events_gsl<const shockchain::events::EventsObserver<double>&>(
+    const shockchain::ChainModel<double>&, shockchain::events::EventsState<double>&, double, double, double,
+    const shockchain::events::EventsObserver<double>&, const shockchain::events::EventsOptions<double>&);
 
 namespace {
 
@@ -87,7 +94,7 @@ template <class S> int run(const Args& a)
     // Exact (Eigen) and local (Gershgorin) stability limits of Verlet along the trajectory, at the samples.
     double dt_exact_min = INFINITY, dt_gersh_min = INFINITY, ratio_max = 0;
     std::vector<S> kr(static_cast<std::size_t>(r.model.n) + 1);
-    const auto obs = [&](const S& t, const events::EventsState<S>& s) {
+    const events::EventsObserver<S> obs = [&](const S& t, const events::EventsState<S>& s) {
         for (int j = 0; j <= r.model.n; ++j)
             kr[std::size_t(j)] = contact_active(r.model, j)
                                      ? events::mode_stiffness_repulsive(law_of(r.model, j), s.modes[std::size_t(j)], s.h[std::size_t(j)])

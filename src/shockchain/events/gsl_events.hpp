@@ -3,6 +3,8 @@
 /// The independent double cross-check of integrate_events(): the same hybrid system, guards and event
 /// logic (detail::drive()) stepped by GSL's `gsl_odeiv2` Runge-Kutta Prince-Dormand 8(9) (rk8pd) with
 /// its standard controller, in place of Boost.Odeint's Runge-Kutta-Fehlberg 7(8). Link GSL::gsl.
+/// Header-only; for the type-erased observer (EventsObserver) it is also compiled once, in
+/// gsl_events.cpp (target shockchain_events_gsl, for the tests and verification tools).
 
 #include "shockchain/events/integrate_events.hpp"
 

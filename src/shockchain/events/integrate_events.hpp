@@ -18,6 +18,7 @@
 /// right-hand side, guards and event logic.
 
 #include "shockchain/chain.hpp"
+#include "shockchain/events/events_api.hpp"
 #include "shockchain/events/hybrid_chain.hpp"
 
 #include <boost/math/tools/toms748_solve.hpp>
@@ -46,73 +47,6 @@ struct norm_result_type<std::vector<boost::multiprecision::number<Backend, ET>>,
 /// \endcond
 
 namespace shockchain::events {
-
-/// The continuous state, the modes, and (for the observer) the forces at time t.
-template <class S> struct EventsState {
-    S t = S(0);
-    std::vector<S> u, v;                 ///< particle displacement [m] and velocity [m/s], 0..N-1
-    S uH = S(0), vH = S(0);              ///< hammer displacement and velocity
-    std::vector<ContactMode<S>> modes;   ///< per contact, 0..N
-    bool hydraulic_on = true;            ///< the hydraulic force acts on the hammer
-    bool hammer_stopped = false;         ///< the hammer velocity has reached 0 (located)
-    // Filled at every observer call (and at return) from the state above:
-    std::vector<S> h, hdot;              ///< overlap [m] and its rate [m/s] per contact, 0..N
-    std::vector<S> f;                    ///< contact force [N] per contact, 0..N
-    std::vector<S> F;                    ///< net particle force \f$f_i - f_{i+1}\f$ [N], 0..N-1
-    S FH = S(0);                         ///< hammer net force [N]
-};
-
-/// One located event.
-template <class S> struct EventRecord {
-    S t;          ///< time of the switch [s]
-    int contact;  ///< contact index 0..N, or -1 for the hammer stop
-    Guard guard;  ///< which switching function (Guard::none for the hammer stop)
-    S h;          ///< overlap at the switch [m] (the hammer displacement for the hammer stop)
-};
-
-/// Counters and located observables of a run.
-template <class S> struct EventsStats {
-    long long steps_accepted = 0;  ///< accepted steps, the steps cut back to an event included
-    long long steps_rejected = 0;  ///< steps refused by the error control
-    long long events_located = 0;  ///< mode switches and the hammer stop
-    long long rhs_evaluations = 0; ///< right-hand side evaluations (the cost measure)
-    long long root_steps = 0;      ///< fixed steps: root finding, screening and dense output together
-    long long screens = 0;         ///< guards checked on the step map for an excursion inside a step
-    long long screen_steps = 0;    ///< fixed steps of those checks
-    long long sample_steps = 0;    ///< of which dense output at sample times
-    S hammer_stop_time = std::numeric_limits<S>::quiet_NaN();  ///< first zero of the hammer velocity [s]
-    S max_contact_force = S(0);    ///< over step ends, events and samples [N] (exact when it is an unload event)
-    S max_compaction = S(0);       ///< largest hammer displacement, same points [m] (exact up to the stop)
-};
-
-/// Options of a run; the defaults suit the paper scene.
-template <class S> struct EventsOptions {
-    S dt_initial = S(0);                          ///< first trial step [s]; 0: \f$10^{-3}\sqrt{m/k}\f$
-    std::vector<EventRecord<S>>* log = nullptr;   ///< when set, every located event is appended
-    long long max_steps = 50'000'000;             ///< safety limit on accepted + rejected steps
-    bool embedded_error = false;                  ///< Odeint: Fehlberg's embedded estimate in place of step doubling
-    double screen_margin = 0.1;                   ///< see detail::drive(): excursion screening threshold
-};
-
-/// Initial state: every body at rest at zero displacement (every contact touching with \f$h = 0\f$),
-/// the hammer at \p v_hammer and particle 1 at \p v_first (as chain.hpp's initial_state()).
-template <class S> EventsState<S> initial_events_state(const ChainModel<S>& md, const S& v_hammer, const S& v_first)
-{
-    EventsState<S> st;
-    const std::size_t n = static_cast<std::size_t>(md.n);
-    st.u.assign(n, S(0));
-    st.v.assign(n, S(0));
-    st.v[0] = v_first;
-    st.vH = md.hammer ? v_hammer : S(0);
-    st.hydraulic_on = md.hammer && md.hydraulic != HydraulicMode::never;
-    st.modes.assign(n + 1, ContactMode<S>{});
-    for (int j = 0; j <= md.n; ++j) {
-        if (!contact_active(md, j)) continue;
-        const S hdot = j == 0 ? st.vH - st.v[0] : (j == md.n ? st.v[n - 1] : st.v[std::size_t(j - 1)] - st.v[std::size_t(j)]);
-        st.modes[std::size_t(j)] = mode_from_history(law_of(md, j), ContactHistory<S>{}, S(0), hdot);
-    }
-    return st;
-}
 
 namespace detail {
 
@@ -690,23 +624,10 @@ template <class S> detail::Scaled<S> make_scaled(const ChainModel<S>& md, const 
     return sys;
 }
 
-/// Integrate the hybrid chain from st.t to \p t_end at local tolerance \p rel_tol.
-/// \param md the chain (md.dt is not used)
-/// \param st the state at st.t (initial_events_state() for a run from rest); on return the state at
-///        \p t_end with its forces filled
-/// \param t_end end time [s], after st.t
-/// \param rel_tol local error tolerance per step on the scaled state (displacements in units of
-///        \f$L = V\sqrt{m/k}\f$, velocities of \f$V\f$, the largest initial speed): each component of each
-///        step errs by at most rel_tol L or rel_tol V
-/// \param dt_sample observer interval [s]: \p obs(t, st) is called at every \f$t = k\,\Delta t_s\f$ in
-///        [st.t, t_end] (dense output) and at \p t_end; 0 for the end only
-/// \param obs callable `obs(const S& t, const EventsState<S>& s)`: s holds the state at t, its modes,
-///        overlaps, rates and forces (history_of() gives the law history of a contact)
-/// \param opt event log, first step, error estimate, screening margin (EventsOptions)
-/// \return the counters and the located observables
-template <class S, class Observer>
-EventsStats<S> integrate_events(const ChainModel<S>& md, EventsState<S>& st, S t_end, S rel_tol, S dt_sample, Observer&& obs,
-                                const EventsOptions<S>& opt = {})
+// integrate_events(), declared and documented in events_api.hpp.
+template <class S>
+EventsStats<S> integrate_events(const ChainModel<S>& md, EventsState<S>& st, S t_end, S rel_tol, S dt_sample,
+                                const std::type_identity_t<EventsObserver<S>>& obs, const EventsOptions<S>& opt)
 {
     if (!(rel_tol > S(0)) || !(rel_tol < S(1)))
         throw std::invalid_argument("integrate_events: rel_tol = " + std::to_string(to_double(rel_tol)) +
