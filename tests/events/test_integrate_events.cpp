@@ -247,3 +247,59 @@ TEST_CASE("bad arguments are refused with the name, the value and the valid rang
     REQUIRE_THROWS_WITH(integrate_events(r.model, st, 0.0, 1e-10, 0.0, none), Contains("t_end = 0") && Contains("start time"));
     REQUIRE_THROWS_WITH(integrate_events(r.model, st, 1e-6, 1e-10, -1e-7, none), Contains("dt_sample") && Contains("[0, inf)"));
 }
+
+TEST_CASE("first step: the exact stability limit of the engaged chain and the touch bound, in closed form", "[property]")
+{
+    using std::pow;
+    using std::sqrt;
+    // initial_step() (integrate_events.hpp) on pairs, where both of its steps have closed forms. Two free
+    // masses m joined by a spring k: lambda_max = 2k/m, so dt_crit = 2/sqrt(2k/m) = sqrt(2) T.
+    // dt_s = (dt_crit/2) (9! tol)^{1/9}. Eigen's eigenvalue and pow() err by a few eps relative: 1e-12.
+    const double tol = 1e-8, fact9 = 362880;
+    const auto dt_s = [&](double k, double m) { return 2 / sqrt(2 * k / m) / 2 * pow(fact9 * tol, 1.0 / 9); };
+    for (const char* model : {"plastic_linear", "hertz"}) {
+        const RunSetup<double> r = pair_setup<double>(model, "10");
+        const auto& md = r.model;
+        const ContactLaw<double>& L = md.pp;
+        const double v = r.v_first, m = md.m, c = L.hertz_c;
+        // Loading stiffness: k (plastic_linear); Hertz 2 E* sqrt(R0 h) at h_max of (2/5) c h^{5/2} = m v^2 / 2.
+        const double k_load = std::string(model) == "hertz"
+                                  ? 2 * L.p.E_star * sqrt(L.p.R0 * pow(5 * m * v * v / (4 * c), 0.4))
+                                  : L.k;
+        CAPTURE(model);
+        // Away from a touch (the pair already overlapping): the stability step alone.
+        EventsState<double> st = initial_events_state(md, r.v0, r.v_first);
+        st.u[0] = 1e-9;
+        REQUIRE(std::abs(initial_step(md, st, v, tol) / dt_s(k_load, m) - 1) <= 1e-12);
+        // At the touch (h = 0, closing at v): the longest step halved down from dt_s with
+        // |F(v dt)| dt / m <= tol v. Plastic: F = k v dt, so dt_e = sqrt(tol m / k) = T sqrt(tol); Hertz:
+        // F = c (v dt)^{3/2}, dt_e = (tol m / (c sqrt(v)))^{2/5}. Both far below dt_s at tol = 1e-8, so
+        // the result lies in (dt_e / 2, dt_e].
+        st = initial_events_state(md, r.v0, r.v_first);
+        const double dt_e = std::string(model) == "hertz" ? pow(tol * m / (c * sqrt(v)), 0.4) : sqrt(tol * m / L.k);
+        REQUIRE(dt_e < dt_s(k_load, m) / 4);
+        const double dt0 = initial_step(md, st, v, tol);
+        CAPTURE(dt0, dt_e);
+        REQUIRE(dt0 <= dt_e * (1 + 1e-12));
+        REQUIRE(dt0 > dt_e / 2);
+    }
+}
+
+TEST_CASE("first step: accepted by the error control on the paper scene and the elastoplastic pair", "[property]")
+{
+    // The rule puts the first step's leading error terms at rel_tol (initial_step()): the controller
+    // must accept it as it is. One step to t_end = dt0 (the step is not cut): no rejection.
+    Scene sc = Scene::from_file(test::events::paths::paper_scene);
+    const RunSetup<double> paper = make_setup<double>(sc);
+    const RunSetup<double> pair = pair_setup<double>("elastoplastic", "10");
+    for (const RunSetup<double>* r : {&paper, &pair})
+        for (const double tol : {1e-8, 1e-10, 1e-12}) {
+            EventsState<double> st = initial_events_state(r->model, r->v0, r->v_first);
+            const double V = std::max(std::abs(r->v0), std::abs(r->v_first));
+            const double dt0 = initial_step(r->model, st, V, tol);
+            const auto stats = integrate_events(r->model, st, dt0, tol, 0.0, [](double, const EventsState<double>&) {});
+            CAPTURE(r->model.n, tol, dt0);
+            REQUIRE(stats.steps_rejected == 0);
+            REQUIRE(stats.steps_accepted == 1);
+        }
+}

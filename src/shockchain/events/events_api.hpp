@@ -57,7 +57,7 @@ template <class S> struct EventsStats {
 
 /// Options of a run; the defaults suit the paper scene.
 template <class S> struct EventsOptions {
-    S dt_initial = S(0);                          ///< first trial step [s]; 0: \f$10^{-3}\sqrt{m/k}\f$
+    S dt_initial = S(0);                          ///< first trial step [s]; 0: initial_step() (integrate_events.hpp)
     std::vector<EventRecord<S>>* log = nullptr;   ///< when set, every located event is appended
     long long max_steps = 50'000'000;             ///< safety limit on accepted + rejected steps
     bool embedded_error = false;                  ///< Odeint: Fehlberg's embedded estimate in place of step doubling
