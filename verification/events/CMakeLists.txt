@@ -17,3 +17,14 @@ add_test(NAME events_convergence_study
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convergence.py $<TARGET_FILE:shockchain>
                  $<TARGET_FILE:events_run> ${CMAKE_CURRENT_BINARY_DIR}/events_convergence.md)
 set_tests_properties(events_convergence_study PROPERTIES LABELS "verification;slow;manual" TIMEOUT 3600)
+# The hard cases (verification/hard_cases/) on both integrators: Odeint and GSL agree within their error
+# bound, same events; the exact and the local stability limits along the trajectory (docs/events.md).
+# Quick: the pairs (cases A and B, ~1 s); full: every case (~5 min), label slow.
+add_test(NAME events_hard_cases_pairs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
+                 ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases_pairs.md --quick)
+set_tests_properties(events_hard_cases_pairs PROPERTIES LABELS "verification" TIMEOUT 120)
+add_test(NAME events_hard_cases_crosscheck
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
+                 ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases.md)
+set_tests_properties(events_hard_cases_crosscheck PROPERTIES LABELS "verification;slow" TIMEOUT 3600)

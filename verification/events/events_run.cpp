@@ -62,6 +62,8 @@ std::string jnum(double x)
 
 template <class S> int run(const Args& a)
 {
+    using std::abs;
+    using std::sqrt;
     Scene sc = Scene::from_file(a.scene);
     for (const auto& s : a.sets) sc.set(s);
     const RunSetup<S> r = make_setup<S>(sc);
@@ -92,15 +94,20 @@ template <class S> int run(const Args& a)
     opt.embedded_error = a.embedded;
     if (!a.margin.empty()) opt.screen_margin = std::stod(a.margin);
     // Exact (Eigen) and local (Gershgorin) stability limits of Verlet along the trajectory, at the samples.
-    double dt_exact_min = INFINITY, dt_gersh_min = INFINITY, ratio_max = 0;
+    // The exact limit costs O(N^2) per sample: chains of up to 2000 bodies only (as the run driver's monitor;
+    // null beyond). k_max: the largest repulsive tangent stiffness at the samples, for error bounds.
+    double dt_exact_min = INFINITY, dt_gersh_min = INFINITY, ratio_max = 0, k_max = 0;
+    const bool exact = r.model.n <= 2000;
     std::vector<S> kr(static_cast<std::size_t>(r.model.n) + 1);
     const events::EventsObserver<S> obs = [&](const S& t, const events::EventsState<S>& s) {
         for (int j = 0; j <= r.model.n; ++j)
             kr[std::size_t(j)] = contact_active(r.model, j)
                                      ? events::mode_stiffness_repulsive(law_of(r.model, j), s.modes[std::size_t(j)], s.h[std::size_t(j)])
                                      : S(0);
-        const double de = critical_step_exact(r.model, kr), dg = critical_step_gershgorin(r.model, kr);
-        dt_exact_min = std::min(dt_exact_min, de);
+        for (const S& k : kr) k_max = std::max(k_max, to_double(k));
+        const double de = exact ? critical_step_exact(r.model, kr) : NAN, dg = critical_step_gershgorin(r.model, kr);
+        if (exact) dt_exact_min = std::min(dt_exact_min, de);
+        else dt_exact_min = NAN;
         dt_gersh_min = std::min(dt_gersh_min, dg);
         if (std::isfinite(de)) ratio_max = std::max(ratio_max, de / dg);
         if (!fo.is_open()) return;
@@ -134,7 +141,10 @@ template <class S> int run(const Args& a)
               << ", \"max_contact_force_N\": " << str(stats.max_contact_force)
               << ", \"max_compaction_m\": " << str(stats.max_compaction)
               << ", \"stability_limit_exact_min_s\": " << jnum(dt_exact_min) << ", \"stability_limit_gershgorin_min_s\": " << jnum(dt_gersh_min)
-              << ", \"stability_limit_ratio_max\": " << ratio_max << ", \"wall_time_s\": " << wall << "}\n";
+              << ", \"stability_limit_ratio_max\": " << (exact ? (std::ostringstream() << ratio_max).str() : std::string("null"))
+              << ", \"k_repulsive_max_N_per_m\": " << jnum(k_max) << ", \"length_scale_m\": "
+              << jnum(to_double(std::max(abs(r.v0), abs(r.v_first)) * sqrt(r.model.m / r.model.pp.k)))
+              << ", \"wall_time_s\": " << wall << "}\n";
     return 0;
 }
 
