@@ -9,7 +9,13 @@ namespace shockchain {
 template RunSetup<double> make_setup<double>(const Scene&);
 template RunSummary simulate<double>(BackendKind, const RunSetup<double>&, const FrameSink<double>&, const std::atomic<bool>*,
                                   const Progress&);
-template events::EventsStats<double> events::integrate_events<double>(const ChainModel<double>&, events::EventsState<double>&, double, double,
-                                                                  double, const std::type_identity_t<events::EventsObserver<double>>&,
-                                                                  const events::EventsOptions<double>&);
 } // namespace shockchain
+
+// The events integrator (declared and documented in events/events_api.hpp; hidden from Doxygen, which
+// would look for a second declaration).
+/// \cond
+namespace shockchain::events {
+template EventsStats<double> integrate_events<double>(const ChainModel<double>&, EventsState<double>&, double, double, double,
+                                              const std::type_identity_t<EventsObserver<double>>&, const EventsOptions<double>&);
+} // namespace shockchain::events
+/// \endcond

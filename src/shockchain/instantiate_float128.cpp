@@ -9,7 +9,13 @@ namespace shockchain {
 template RunSetup<float128> make_setup<float128>(const Scene&);
 template RunSummary simulate<float128>(BackendKind, const RunSetup<float128>&, const FrameSink<float128>&, const std::atomic<bool>*,
                                   const Progress&);
-template events::EventsStats<float128> events::integrate_events<float128>(const ChainModel<float128>&, events::EventsState<float128>&, float128, float128,
-                                                                  float128, const std::type_identity_t<events::EventsObserver<float128>>&,
-                                                                  const events::EventsOptions<float128>&);
 } // namespace shockchain
+
+// The events integrator (declared and documented in events/events_api.hpp; hidden from Doxygen, which
+// would look for a second declaration).
+/// \cond
+namespace shockchain::events {
+template EventsStats<float128> integrate_events<float128>(const ChainModel<float128>&, EventsState<float128>&, float128, float128, float128,
+                                              const std::type_identity_t<EventsObserver<float128>>&, const EventsOptions<float128>&);
+} // namespace shockchain::events
+/// \endcond

@@ -9,7 +9,13 @@ namespace shockchain {
 template RunSetup<long double> make_setup<long double>(const Scene&);
 template RunSummary simulate<long double>(BackendKind, const RunSetup<long double>&, const FrameSink<long double>&, const std::atomic<bool>*,
                                   const Progress&);
-template events::EventsStats<long double> events::integrate_events<long double>(const ChainModel<long double>&, events::EventsState<long double>&, long double, long double,
-                                                                  long double, const std::type_identity_t<events::EventsObserver<long double>>&,
-                                                                  const events::EventsOptions<long double>&);
 } // namespace shockchain
+
+// The events integrator (declared and documented in events/events_api.hpp; hidden from Doxygen, which
+// would look for a second declaration).
+/// \cond
+namespace shockchain::events {
+template EventsStats<long double> integrate_events<long double>(const ChainModel<long double>&, EventsState<long double>&, long double, long double, long double,
+                                              const std::type_identity_t<EventsObserver<long double>>&, const EventsOptions<long double>&);
+} // namespace shockchain::events
+/// \endcond

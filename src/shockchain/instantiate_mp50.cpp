@@ -9,7 +9,13 @@ namespace shockchain {
 template RunSetup<mp50> make_setup<mp50>(const Scene&);
 template RunSummary simulate<mp50>(BackendKind, const RunSetup<mp50>&, const FrameSink<mp50>&, const std::atomic<bool>*,
                                   const Progress&);
-template events::EventsStats<mp50> events::integrate_events<mp50>(const ChainModel<mp50>&, events::EventsState<mp50>&, mp50, mp50,
-                                                                  mp50, const std::type_identity_t<events::EventsObserver<mp50>>&,
-                                                                  const events::EventsOptions<mp50>&);
 } // namespace shockchain
+
+// The events integrator (declared and documented in events/events_api.hpp; hidden from Doxygen, which
+// would look for a second declaration).
+/// \cond
+namespace shockchain::events {
+template EventsStats<mp50> integrate_events<mp50>(const ChainModel<mp50>&, EventsState<mp50>&, mp50, mp50, mp50,
+                                              const std::type_identity_t<EventsObserver<mp50>>&, const EventsOptions<mp50>&);
+} // namespace shockchain::events
+/// \endcond

@@ -2,7 +2,7 @@
 /// \file
 /// The interface of the events integrator (integrate_events.hpp, docs/events.md): its state, options,
 /// counters and event records, and integrate_events() declared and compiled once per scalar type
-/// (explicit instantiations in src/shockchain/instantiate_<scalar>.cpp, `extern template` below). The
+/// (explicit instantiations in src/shockchain/instantiate_*.cpp, `extern template` below). The
 /// observer is type-erased (EventsObserver), so every caller of a scalar type shares one compiled
 /// integrator; include this header, not integrate_events.hpp, to call it.
 
