@@ -1,6 +1,7 @@
 /// \file
-/// The run driver and the scene layer compiled for float128 (declared `extern template` in simulate.hpp, so
-/// that each scalar type is compiled once, in its own translation unit).
+/// The run driver, the events integrator and the scene layer compiled for float128 (declared `extern template`
+/// in simulate.hpp and events/events_api.hpp, so that each scalar type is compiled once, in its own
+/// translation unit).
 #include "shockchain/events/simulate_events.hpp"
 #include "shockchain/simulate.hpp"
 
@@ -9,3 +10,12 @@ template RunSetup<float128> make_setup<float128>(const Scene&);
 template RunSummary simulate<float128>(BackendKind, const RunSetup<float128>&, const FrameSink<float128>&, const std::atomic<bool>*,
                                   const Progress&);
 } // namespace shockchain
+
+// The events integrator (declared and documented in events/events_api.hpp; hidden from Doxygen, which
+// would look for a second declaration).
+/// \cond
+namespace shockchain::events {
+template EventsStats<float128> integrate_events<float128>(const ChainModel<float128>&, EventsState<float128>&, float128, float128, float128,
+                                              const std::type_identity_t<EventsObserver<float128>>&, const EventsOptions<float128>&);
+} // namespace shockchain::events
+/// \endcond

@@ -18,7 +18,9 @@
 /// right-hand side, guards and event logic.
 
 #include "shockchain/chain.hpp"
+#include "shockchain/events/events_api.hpp"
 #include "shockchain/events/hybrid_chain.hpp"
+#include "shockchain/stability_exact.hpp"
 
 #include <boost/math/tools/toms748_solve.hpp>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
@@ -47,71 +49,67 @@ struct norm_result_type<std::vector<boost::multiprecision::number<Backend, ET>>,
 
 namespace shockchain::events {
 
-/// The continuous state, the modes, and (for the observer) the forces at time t.
-template <class S> struct EventsState {
-    S t = S(0);
-    std::vector<S> u, v;                 ///< particle displacement [m] and velocity [m/s], 0..N-1
-    S uH = S(0), vH = S(0);              ///< hammer displacement and velocity
-    std::vector<ContactMode<S>> modes;   ///< per contact, 0..N
-    bool hydraulic_on = true;            ///< the hydraulic force acts on the hammer
-    bool hammer_stopped = false;         ///< the hammer velocity has reached 0 (located)
-    // Filled at every observer call (and at return) from the state above:
-    std::vector<S> h, hdot;              ///< overlap [m] and its rate [m/s] per contact, 0..N
-    std::vector<S> f;                    ///< contact force [N] per contact, 0..N
-    std::vector<S> F;                    ///< net particle force \f$f_i - f_{i+1}\f$ [N], 0..N-1
-    S FH = S(0);                         ///< hammer net force [N]
-};
-
-/// One located event.
-template <class S> struct EventRecord {
-    S t;          ///< time of the switch [s]
-    int contact;  ///< contact index 0..N, or -1 for the hammer stop
-    Guard guard;  ///< which switching function (Guard::none for the hammer stop)
-    S h;          ///< overlap at the switch [m] (the hammer displacement for the hammer stop)
-};
-
-/// Counters and located observables of a run.
-template <class S> struct EventsStats {
-    long long steps_accepted = 0;  ///< accepted steps, the steps cut back to an event included
-    long long steps_rejected = 0;  ///< steps refused by the error control
-    long long events_located = 0;  ///< mode switches and the hammer stop
-    long long rhs_evaluations = 0; ///< right-hand side evaluations (the cost measure)
-    long long root_steps = 0;      ///< fixed steps: root finding, screening and dense output together
-    long long screens = 0;         ///< guards checked on the step map for an excursion inside a step
-    long long screen_steps = 0;    ///< fixed steps of those checks
-    long long sample_steps = 0;    ///< of which dense output at sample times
-    S hammer_stop_time = std::numeric_limits<S>::quiet_NaN();  ///< first zero of the hammer velocity [s]
-    S max_contact_force = S(0);    ///< over step ends, events and samples [N] (exact when it is an unload event)
-    S max_compaction = S(0);       ///< largest hammer displacement, same points [m] (exact up to the stop)
-};
-
-/// Options of a run; the defaults suit the paper scene.
-template <class S> struct EventsOptions {
-    S dt_initial = S(0);                          ///< first trial step [s]; 0: \f$10^{-3}\sqrt{m/k}\f$
-    std::vector<EventRecord<S>>* log = nullptr;   ///< when set, every located event is appended
-    long long max_steps = 50'000'000;             ///< safety limit on accepted + rejected steps
-    bool embedded_error = false;                  ///< Odeint: Fehlberg's embedded estimate in place of step doubling
-    double screen_margin = 0.1;                   ///< see detail::drive(): excursion screening threshold
-};
-
-/// Initial state: every body at rest at zero displacement (every contact touching with \f$h = 0\f$),
-/// the hammer at \p v_hammer and particle 1 at \p v_first (as chain.hpp's initial_state()).
-template <class S> EventsState<S> initial_events_state(const ChainModel<S>& md, const S& v_hammer, const S& v_first)
+/// The largest repulsive tangent stiffness contact law \p law reaches on its first loading [N/m], for
+/// initial_step(): elastoplastic, the larger of the Hertz stiffness \f$2E^*\sqrt{R_0h_y}\f$ at the yield
+/// overlap (eq. (3)) and the plastic \f$k\f$ (eq. (10)); plastic_linear, \f$k\f$; hertz (no yield), the
+/// Hertz stiffness at the largest overlap of a pair of reduced mass \p mu closing at \p V, from
+/// \f$\tfrac25\tfrac43E^*\sqrt{R_0}h^{5/2} = \tfrac12\mu V^2\f$.
+template <class S> S loading_stiffness(const ContactLaw<S>& law, const S& mu, const S& V)
 {
-    EventsState<S> st;
+    using std::pow;
+    switch (law.p.model) {
+    case ContactModel::plastic_linear: return law.k;
+    case ContactModel::hertz: {
+        const S h_max = pow(S(5) * mu * V * V / (S(4) * law.hertz_c), S(2) / S(5));
+        return hertz::stiffness(law.p.E_star, law.p.R0, h_max);
+    }
+    case ContactModel::elastoplastic: break;
+    }
+    return law.h_y > S(0) ? std::max(law.k, hertz::stiffness(law.p.E_star, law.p.R0, law.h_y)) : law.k;
+}
+
+/// The first trial step of integrate_events() when EventsOptions::dt_initial is 0 [s], from the state
+/// \p st at its start (\p V the largest initial speed): the smaller of two steps, each putting one known
+/// leading error term at rel_tol, the step-size control's target on the scaled state (detail::Scaled:
+/// displacements in units of L, velocities of V). The controller corrects it from the first estimate.
+/// 1. The fastest mode of the engaged chain:
+///    \f$\Delta t_{s} = (9!\,\mathrm{rel\_tol})^{1/9}/\omega_{max}\f$, \f$\omega_{max} = 2/\Delta t_{crit}\f$,
+///    \f$\Delta t_{crit}\f$ the exact critical step of the linearised chain (stability_exact.hpp) with every
+///    contact at its loading_stiffness() (\f$\mu = m\f$ bounds the reduced masses). The remainder of a
+///    Taylor expansion of order 8 of an oscillation at \f$\omega\f$ over \f$\Delta t\f$ is at most
+///    \f$(\omega\Delta t)^9/9!\f$ of its amplitude. At \f$t = 0\f$ every overlap is 0 and so is every Hertz
+///    stiffness (the limit at the current state is infinite): the stiffnesses are those the contacts
+///    reach once engaged. Beyond 2000 bodies (the eigenvalue problem costs \f$O(N^2)\f$) the Gershgorin
+///    bound, a lower bound of \f$\Delta t_{crit}\f$, stands in.
+/// 2. The touch: a contact closing at \f$\dot h_j > 0\f$ from \f$h = 0\f$ has a force that is not analytic
+///    in t there (\f$F \propto t^{3/2}\f$ by eq. (3), \f$t^{3/4}\f$ with adhesion), which no Runge-Kutta
+///    step represents; its whole contribution to a velocity over \f$\Delta t\f$ is at most
+///    \f$\max|F|\,\Delta t/m\f$. \f$\Delta t_{e}\f$ is the longest step, by halving from \f$\Delta t_s\f$, with
+///    \f$|F_j(\dot h_j\Delta t)|\,\Delta t/m \le \mathrm{rel\_tol}\,V\f$ for every contact touching and
+///    closing at the start (\f$h_j = 0\f$, engaged: mode_from_history()), \f$F_j\f$ the force of its mode at
+///    the overlap it reaches at constant rate, m the particle mass (the hammer is heavier).
+template <class S> S initial_step(const ChainModel<S>& md, const EventsState<S>& st, const S& V, const S& rel_tol)
+{
+    using std::abs;
+    using std::pow;
     const std::size_t n = static_cast<std::size_t>(md.n);
-    st.u.assign(n, S(0));
-    st.v.assign(n, S(0));
-    st.v[0] = v_first;
-    st.vH = md.hammer ? v_hammer : S(0);
-    st.hydraulic_on = md.hammer && md.hydraulic != HydraulicMode::never;
-    st.modes.assign(n + 1, ContactMode<S>{});
+    std::vector<S> k(n + 1, S(0));
+    for (int j = 0; j <= md.n; ++j)
+        if (contact_active(md, j)) k[std::size_t(j)] = loading_stiffness(law_of(md, j), md.m, V);
+    const double dt_crit = md.n <= 2000 ? critical_step_exact(md, k) : critical_step_gershgorin(md, k);
+    if (!(dt_crit < INFINITY)) return sqrt_rn(md.m / md.pp.k) / S(1000);  // no contact: 10^-3 T
+    S dt = S(dt_crit / 2) * pow(S(362880) * rel_tol, S(1) / S(9));
     for (int j = 0; j <= md.n; ++j) {
         if (!contact_active(md, j)) continue;
-        const S hdot = j == 0 ? st.vH - st.v[0] : (j == md.n ? st.v[n - 1] : st.v[std::size_t(j - 1)] - st.v[std::size_t(j)]);
-        st.modes[std::size_t(j)] = mode_from_history(law_of(md, j), ContactHistory<S>{}, S(0), hdot);
+        const std::size_t jj = static_cast<std::size_t>(j);
+        const S h = j == 0 ? st.uH - st.u[0] : (j == md.n ? st.u[n - 1] : st.u[jj - 1] - st.u[jj]);
+        const S hdot = j == 0 ? st.vH - st.v[0] : (j == md.n ? st.v[n - 1] : st.v[jj - 1] - st.v[jj]);
+        const Mode mode = st.modes[jj].mode;
+        if (!(h == S(0) && hdot > S(0)) || !(mode == Mode::elastic || mode == Mode::plastic)) continue;  // a touch
+        for (int it = 0; it < 200 && abs(mode_force(law_of(md, j), st.modes[jj], hdot * dt)) * dt > rel_tol * V * md.m; ++it)
+            dt /= S(2);
     }
-    return st;
+    return dt;
 }
 
 namespace detail {
@@ -362,7 +360,7 @@ EventsStats<S> drive(B& backend, Scaled<S>& sys, EventsState<S>& st, const S& t_
         ++k_sample;
     }
 
-    S dt = opt.dt_initial > S(0) ? opt.dt_initial : sys.T / S(1000);
+    S dt = opt.dt_initial > S(0) ? opt.dt_initial : initial_step(md, st, sys.V, rel_tol);
     // Root-time resolution: far below the time in which the state moves by the tolerance (T rel_tol).
     const S t_res_tol = sys.T * rel_tol / S(1000);
     // A guard whose cubic Hermite over the step comes within this fraction of its scale of 0 is checked on
@@ -690,23 +688,10 @@ template <class S> detail::Scaled<S> make_scaled(const ChainModel<S>& md, const 
     return sys;
 }
 
-/// Integrate the hybrid chain from st.t to \p t_end at local tolerance \p rel_tol.
-/// \param md the chain (md.dt is not used)
-/// \param st the state at st.t (initial_events_state() for a run from rest); on return the state at
-///        \p t_end with its forces filled
-/// \param t_end end time [s], after st.t
-/// \param rel_tol local error tolerance per step on the scaled state (displacements in units of
-///        \f$L = V\sqrt{m/k}\f$, velocities of \f$V\f$, the largest initial speed): each component of each
-///        step errs by at most rel_tol L or rel_tol V
-/// \param dt_sample observer interval [s]: \p obs(t, st) is called at every \f$t = k\,\Delta t_s\f$ in
-///        [st.t, t_end] (dense output) and at \p t_end; 0 for the end only
-/// \param obs callable `obs(const S& t, const EventsState<S>& s)`: s holds the state at t, its modes,
-///        overlaps, rates and forces (history_of() gives the law history of a contact)
-/// \param opt event log, first step, error estimate, screening margin (EventsOptions)
-/// \return the counters and the located observables
-template <class S, class Observer>
-EventsStats<S> integrate_events(const ChainModel<S>& md, EventsState<S>& st, S t_end, S rel_tol, S dt_sample, Observer&& obs,
-                                const EventsOptions<S>& opt = {})
+// integrate_events(), declared and documented in events_api.hpp.
+template <class S>
+EventsStats<S> integrate_events(const ChainModel<S>& md, EventsState<S>& st, S t_end, S rel_tol, S dt_sample,
+                                const std::type_identity_t<EventsObserver<S>>& obs, const EventsOptions<S>& opt)
 {
     if (!(rel_tol > S(0)) || !(rel_tol < S(1)))
         throw std::invalid_argument("integrate_events: rel_tol = " + std::to_string(to_double(rel_tol)) +
