@@ -111,19 +111,25 @@ if(SHOCKCHAIN_FAST_F128)
   target_compile_definitions(shockchain_core INTERFACE SHOCKCHAIN_FAST_F128)  # for the tests and benchmarks
 endif()
 
-# Compiled support: scene files, I/O, the JSON files of a run, and the run driver compiled once per scalar
-# type (explicit instantiation, one translation unit each, `extern template` in simulate.hpp). Compiled
-# once, position-independent, into shockchain_lib (the command, the tests) and into the installed
-# shockchain::scene (src/shockchain/cmake/install.cmake; the Python module links it).
+# Compiled support: scene files, I/O, the JSON files of a run, the run driver and the law along a path
+# (the table of `shockchain contact`, the replay of `shockchain audit`) compiled once per scalar type
+# (explicit instantiation, one translation unit each, `extern template` in simulate.hpp, contact_table.hpp
+# and audit.hpp). Compiled once, position-independent, into shockchain_lib (the command, the tests) and
+# into the installed shockchain::scene (src/shockchain/cmake/install.cmake; the Python module links it).
 add_library(shockchain_objects OBJECT
   src/shockchain/scene.cpp
   src/shockchain/io.cpp
   src/shockchain/history_csv.cpp
   src/shockchain/run_output.cpp
+  src/shockchain/audit.cpp
   src/shockchain/instantiate_double.cpp
   src/shockchain/instantiate_long_double.cpp
   src/shockchain/instantiate_float128.cpp
-  src/shockchain/instantiate_mp50.cpp)
+  src/shockchain/instantiate_mp50.cpp
+  src/shockchain/instantiate_path_double.cpp
+  src/shockchain/instantiate_path_long_double.cpp
+  src/shockchain/instantiate_path_float128.cpp
+  src/shockchain/instantiate_path_mp50.cpp)
 set_target_properties(shockchain_objects PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(shockchain_objects PUBLIC shockchain_core tomlplusplus::tomlplusplus PRIVATE shockchain_warnings)
 add_dependencies(shockchain_objects shockchain_version)  # run_output.cpp writes the version

@@ -18,7 +18,8 @@ struct LawArgs {
     std::string scene;
     std::vector<std::string> sets;
 };
-/// The scene of a LawArgs: the scene file (or the defaults), the --set overrides, then --adhesion.
+/// The scene of a LawArgs: the scene file (or the defaults), the --set overrides, then --adhesion
+/// (shockchain::law_scene()).
 Scene law_scene(const LawArgs& a);
 
 struct ContactArgs {
@@ -28,8 +29,6 @@ struct ContactArgs {
     std::string out;
 };
 int contact_command(const ContactArgs& a);
-/// --pair text to a PairType; UsageError naming the valid values otherwise.
-PairType parse_pair_type(const std::string& s);
 
 struct RunArgs {
     std::string scene;

@@ -298,21 +298,4 @@ std::string adhesion_text(py::handle adhesion)
     throw UsageError("--adhesion " + t + ": valid values are on, off");
 }
 
-Scene law_scene(const std::vector<std::string>& sets, const std::string& adhesion)
-{
-    Scene sc;
-    for (const auto& s : sets) sc.set(s);
-    if (adhesion != "on" && adhesion != "off") throw UsageError("--adhesion " + adhesion + ": valid values are on, off");
-    sc.set(std::string("adhesion.enabled=") + (adhesion == "on" ? "true" : "false"));
-    return sc;
-}
-
-PairType parse_pair(const std::string& s)
-{
-    if (s == "particle-particle") return PairType::particle_particle;
-    if (s == "tool-particle") return PairType::tool_particle;
-    if (s == "wall-particle") return PairType::wall_particle;
-    throw UsageError("--pair " + s + ": valid values are particle-particle, tool-particle, wall-particle");
-}
-
 } // namespace shockchain::python

@@ -97,13 +97,6 @@ std::string pair_text(py::handle pair);
 /// adhesion= (True/False, or the command's "on"/"off") to "on"/"off"; ValueError with the command's text otherwise.
 std::string adhesion_text(py::handle adhesion);
 
-/// The scene of contact() and audit(): the defaults, the keyword options as `--set`, then adhesion
-/// (the command's law_scene() for a call without --scene).
-Scene law_scene(const std::vector<std::string>& sets, const std::string& adhesion);
-
-/// The command's --pair text to a PairType (UsageError with the command's message otherwise).
-PairType parse_pair(const std::string& pair);
-
 /// The functions of the module, one translation unit each.
 void bind_contact(py::module_& m);
 void bind_audit(py::module_& m);

@@ -9,6 +9,7 @@
 #include <initializer_list>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace shockchain {
 
@@ -79,6 +80,28 @@ template <class S> ContactLaw<S> scene_law(const Scene& sc, PairType type)
 {
     const S R = sc.real<S>("chain.diameter_m") / S(2);
     return ContactLaw<S>(make_pair(type, particle_material<S>(sc), steel_material<S>(sc), R, law_options<S>(sc)));
+}
+
+/// The pair type named \p s as by the `--pair` flag of `shockchain contact` and `audit` (particle-particle,
+/// tool-particle, wall-particle); UsageError naming the valid values otherwise.
+inline PairType parse_pair_type(const std::string& s)
+{
+    if (s == "particle-particle") return PairType::particle_particle;
+    if (s == "tool-particle") return PairType::tool_particle;
+    if (s == "wall-particle") return PairType::wall_particle;
+    throw UsageError("--pair " + s + ": valid values are particle-particle, tool-particle, wall-particle");
+}
+
+/// The scene of one law as `shockchain contact` and `audit` build it: the scene file \p scene_file (the
+/// defaults when empty), the `KEY=VALUE` assignments \p sets in order (`--set`), then \p adhesion,
+/// "on" or "off" (`--adhesion`, key adhesion.enabled); UsageError for another adhesion text.
+inline Scene law_scene(const std::string& scene_file, const std::vector<std::string>& sets, const std::string& adhesion)
+{
+    Scene sc = scene_file.empty() ? Scene() : Scene::from_file(scene_file);
+    for (const auto& s : sets) sc.set(s);
+    if (adhesion != "on" && adhesion != "off") throw UsageError("--adhesion " + adhesion + ": valid values are on, off");
+    sc.set(std::string("adhesion.enabled=") + (adhesion == "on" ? "true" : "false"));
+    return sc;
 }
 
 /// Largest \f$\chi\f$ of eq. (11) a contact of this law can have: \f$\chi\propto 1/a_0\f$ and
