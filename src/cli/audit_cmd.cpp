@@ -54,10 +54,10 @@ int report(const AuditResult<S>& r, const std::vector<HistorySample>& samples, c
               << ", \"failing\": " << st.failing << "}";
             first = false;
         }
-        j << "\n  },\n  \"first_failure_line\": " << (pass ? std::string("null") : std::to_string(samples[ff].line))
-          << ",\n  \"first_failure_regime\": "
-          << (pass ? std::string("null") : "\"" + std::string(regime_name(r.regime[ff])) + "\"")
-          << ",\n  \"verdict\": \"" << (pass ? "pass" : "fail") << "\"\n}\n";
+        j << "\n  },\n  \"first_failure_line\": ";
+        if (pass) j << "null,\n  \"first_failure_regime\": null";
+        else j << samples[ff].line << ",\n  \"first_failure_regime\": \"" << regime_name(r.regime[ff]) << '"';
+        j << ",\n  \"verdict\": \"" << (pass ? "pass" : "fail") << "\"\n}\n";
         atomic_write(a.json, j.str());
     }
     return pass ? exit_ok : exit_audit_fail;
@@ -71,20 +71,9 @@ int audit_command(const AuditArgs& a)
     const PairType type = parse_pair_type(a.law.pair);
 
     const std::vector<HistorySample> samples = read_history_csv(read_file(a.input), a.input);
-    std::vector<AuditResolution> res;
-    res.reserve(samples.size());
-    for (const HistorySample& s : samples) res.push_back(audit_resolution(s));
     return with_precision(a.law.precision, [&](auto tag) {
         using S = typename decltype(tag)::type;
-        std::vector<S> h, F;
-        h.reserve(samples.size());
-        F.reserve(samples.size());
-        for (const HistorySample& s : samples) {
-            h.push_back(lit<S>(s.h_text.c_str()) * lit<S>(s.h_scale.c_str()));
-            F.push_back(lit<S>(s.F_text.c_str()) * lit<S>(s.F_scale.c_str()));
-        }
-        const auto line = [&](std::size_t i) { return "line " + std::to_string(samples[i].line); };
-        return report(audit_history<S>(sc, type, h, F, res, a.tolerance, a.floor, line), samples, a);
+        return report(audit_history<S>(sc, type, samples, a.tolerance, a.floor), samples, a);
     });
 }
 

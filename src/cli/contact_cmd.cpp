@@ -20,10 +20,7 @@ int contact_command(const ContactArgs& a)
     const std::vector<std::string> path = read_path_values(a.path);
     const std::string csv = with_precision(a.law.precision, [&](auto tag) {
         using S = typename decltype(tag)::type;
-        std::vector<S> h;
-        h.reserve(path.size());
-        for (const std::string& t : path) h.push_back(lit<S>(t.c_str()));
-        return contact_csv(contact_table<S>(sc, type, h, path), a.digits);
+        return contact_csv(contact_table<S>(sc, type, path), a.digits);
     });
     if (a.out.empty()) std::cout << csv;
     else atomic_write(a.out, csv);

@@ -119,6 +119,27 @@ AuditResult<S> audit_history(const Scene& sc, PairType type, const std::vector<S
     return audit_history(scene_law<S>(sc, type), h, F, res, tolerance, floor, sample_name);
 }
 
+/// The audit of `shockchain audit`: the history \p samples read by read_history_csv(), each overlap and
+/// force its decimal text correctly rounded to \p S times its unit factor (lit()), its resolution
+/// audit_resolution(); a sample is named by its line in errors (`line 12`).
+template <class S>
+AuditResult<S> audit_history(const Scene& sc, PairType type, const std::vector<HistorySample>& samples,
+                             double tolerance, double floor)
+{
+    std::vector<S> h, F;
+    std::vector<AuditResolution> res;
+    h.reserve(samples.size());
+    F.reserve(samples.size());
+    res.reserve(samples.size());
+    for (const HistorySample& s : samples) {
+        h.push_back(lit<S>(s.h_text.c_str()) * lit<S>(s.h_scale.c_str()));
+        F.push_back(lit<S>(s.F_text.c_str()) * lit<S>(s.F_scale.c_str()));
+        res.push_back(audit_resolution(s));
+    }
+    const auto line = [&](std::size_t i) { return "line " + std::to_string(samples[i].line); };
+    return audit_history<S>(sc, type, h, F, res, tolerance, floor, line);
+}
+
 // Compiled once per scalar type in src/shockchain/instantiate_path_<scalar>.cpp.
 #define SHOCKCHAIN_AUDIT_EXTERN(S)                                                                                  \
     extern template AuditResult<S> audit_history<S>(const ContactLaw<S>&, const std::vector<S>&,                   \
@@ -128,7 +149,9 @@ AuditResult<S> audit_history(const Scene& sc, PairType type, const std::vector<S
     extern template AuditResult<S> audit_history<S>(const Scene&, PairType, const std::vector<S>&,                 \
                                                     const std::vector<S>&, const std::vector<AuditResolution>&,   \
                                                     double, double,                                               \
-                                                    const std::function<std::string(std::size_t)>&);
+                                                    const std::function<std::string(std::size_t)>&);              \
+    extern template AuditResult<S> audit_history<S>(const Scene&, PairType, const std::vector<HistorySample>&,     \
+                                                    double, double);
 SHOCKCHAIN_AUDIT_EXTERN(double)
 SHOCKCHAIN_AUDIT_EXTERN(long double)
 SHOCKCHAIN_AUDIT_EXTERN(float128)

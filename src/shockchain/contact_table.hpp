@@ -96,6 +96,17 @@ ContactTable<S> contact_table(const Scene& sc, PairType type, const std::vector<
     return contact_table(law, h, h_text);
 }
 
+/// The table of `shockchain contact` for the overlaps given as decimal texts \p h_text [m], each
+/// correctly rounded to \p S (lit()).
+template <class S>
+ContactTable<S> contact_table(const Scene& sc, PairType type, const std::vector<std::string>& h_text)
+{
+    std::vector<S> h;
+    h.reserve(h_text.size());
+    for (const std::string& t : h_text) h.push_back(lit<S>(t.c_str()));
+    return contact_table<S>(sc, type, h, h_text);
+}
+
 /// \p t as the CSV of `shockchain contact`: the header contact_columns, then one row per overlap, every
 /// number in scientific notation with \p digits significant digits (fmt()); \p digits <= 0: the digits
 /// that round-trip \p S (roundtrip_digits()).
@@ -119,6 +130,7 @@ template <class S> std::string contact_csv(const ContactTable<S>& t, int digits)
                                                      const std::vector<std::string>&);                             \
     extern template ContactTable<S> contact_table<S>(const Scene&, PairType, const std::vector<S>&,               \
                                                      const std::vector<std::string>&);                             \
+    extern template ContactTable<S> contact_table<S>(const Scene&, PairType, const std::vector<std::string>&);     \
     extern template std::string contact_csv<S>(const ContactTable<S>&, int);
 SHOCKCHAIN_CONTACT_TABLE_EXTERN(double)
 SHOCKCHAIN_CONTACT_TABLE_EXTERN(long double)

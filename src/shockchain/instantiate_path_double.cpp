@@ -11,6 +11,7 @@ template ContactTable<double> contact_table<double>(const ContactLaw<double>&, c
                                             const std::vector<std::string>&);
 template ContactTable<double> contact_table<double>(const Scene&, PairType, const std::vector<double>&,
                                             const std::vector<std::string>&);
+template ContactTable<double> contact_table<double>(const Scene&, PairType, const std::vector<std::string>&);
 template std::string contact_csv<double>(const ContactTable<double>&, int);
 template AuditResult<double> audit_history<double>(const ContactLaw<double>&, const std::vector<double>&,
                                            const std::vector<double>&, const std::vector<AuditResolution>&,
@@ -18,4 +19,6 @@ template AuditResult<double> audit_history<double>(const ContactLaw<double>&, co
 template AuditResult<double> audit_history<double>(const Scene&, PairType, const std::vector<double>&,
                                            const std::vector<double>&, const std::vector<AuditResolution>&,
                                            double, double, const std::function<std::string(std::size_t)>&);
+template AuditResult<double> audit_history<double>(const Scene&, PairType, const std::vector<HistorySample>&, double,
+                                           double);
 } // namespace shockchain

@@ -11,6 +11,7 @@ template ContactTable<float128> contact_table<float128>(const ContactLaw<float12
                                             const std::vector<std::string>&);
 template ContactTable<float128> contact_table<float128>(const Scene&, PairType, const std::vector<float128>&,
                                             const std::vector<std::string>&);
+template ContactTable<float128> contact_table<float128>(const Scene&, PairType, const std::vector<std::string>&);
 template std::string contact_csv<float128>(const ContactTable<float128>&, int);
 template AuditResult<float128> audit_history<float128>(const ContactLaw<float128>&, const std::vector<float128>&,
                                            const std::vector<float128>&, const std::vector<AuditResolution>&,
@@ -18,4 +19,6 @@ template AuditResult<float128> audit_history<float128>(const ContactLaw<float128
 template AuditResult<float128> audit_history<float128>(const Scene&, PairType, const std::vector<float128>&,
                                            const std::vector<float128>&, const std::vector<AuditResolution>&,
                                            double, double, const std::function<std::string(std::size_t)>&);
+template AuditResult<float128> audit_history<float128>(const Scene&, PairType, const std::vector<HistorySample>&, double,
+                                           double);
 } // namespace shockchain

@@ -11,6 +11,7 @@ template ContactTable<long double> contact_table<long double>(const ContactLaw<l
                                             const std::vector<std::string>&);
 template ContactTable<long double> contact_table<long double>(const Scene&, PairType, const std::vector<long double>&,
                                             const std::vector<std::string>&);
+template ContactTable<long double> contact_table<long double>(const Scene&, PairType, const std::vector<std::string>&);
 template std::string contact_csv<long double>(const ContactTable<long double>&, int);
 template AuditResult<long double> audit_history<long double>(const ContactLaw<long double>&, const std::vector<long double>&,
                                            const std::vector<long double>&, const std::vector<AuditResolution>&,
@@ -18,4 +19,6 @@ template AuditResult<long double> audit_history<long double>(const ContactLaw<lo
 template AuditResult<long double> audit_history<long double>(const Scene&, PairType, const std::vector<long double>&,
                                            const std::vector<long double>&, const std::vector<AuditResolution>&,
                                            double, double, const std::function<std::string(std::size_t)>&);
+template AuditResult<long double> audit_history<long double>(const Scene&, PairType, const std::vector<HistorySample>&, double,
+                                           double);
 } // namespace shockchain
