@@ -121,7 +121,6 @@ add_library(shockchain_objects OBJECT
   src/shockchain/io.cpp
   src/shockchain/history_csv.cpp
   src/shockchain/run_output.cpp
-  src/shockchain/audit.cpp
   src/shockchain/instantiate_double.cpp
   src/shockchain/instantiate_long_double.cpp
   src/shockchain/instantiate_float128.cpp

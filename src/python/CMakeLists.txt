@@ -37,6 +37,7 @@ target_compile_options(shockchain_python PRIVATE $<$<CONFIG:Release>:-O1>)
 set_target_properties(shockchain_python PROPERTIES OUTPUT_NAME shockchain
                                                    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_include_directories(shockchain_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_precompile_headers(shockchain_python PRIVATE binding.hpp)
 add_dependencies(shockchain_python shockchain_version)
 target_link_libraries(shockchain_python PRIVATE shockchain_scene_export shockchain_warnings)
 

@@ -21,6 +21,7 @@
 #include "shockchain/scene_law.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <map>
@@ -38,11 +39,19 @@ struct AuditResolution {
 };
 
 /// The resolution of a sample read by read_history_csv() (its texts and unit factors).
-AuditResolution audit_resolution(const HistorySample& s);
+inline AuditResolution audit_resolution(const HistorySample& s)
+{
+    return {half_last_digit(s.h_text), std::stod(s.h_scale), half_last_digit(s.F_text), std::stod(s.F_scale)};
+}
 
 /// UsageError unless \p tolerance is in (0, inf) and \p floor in [0, 1) (named by the command's flags
 /// --tolerance and --floor).
-void check_audit_bounds(double tolerance, double floor);
+inline void check_audit_bounds(double tolerance, double floor)
+{
+    if (!(tolerance > 0) || !std::isfinite(tolerance))
+        throw UsageError("--tolerance " + std::to_string(tolerance) + ": valid range (0, inf)");
+    if (!(floor >= 0) || !(floor < 1)) throw UsageError("--floor " + std::to_string(floor) + ": valid range [0, 1)");
+}
 
 /// The deviations of one regime (of our law) over the samples in it.
 struct AuditRegimeStats {
