@@ -149,22 +149,23 @@ AuditResult<S> audit_history(const Scene& sc, PairType type, const std::vector<H
     return audit_history<S>(sc, type, h, F, res, tolerance, floor, line);
 }
 
-// Compiled once per scalar type in src/shockchain/instantiate_path_<scalar>.cpp.
-#define SHOCKCHAIN_AUDIT_EXTERN(S)                                                                                  \
-    extern template AuditResult<S> audit_history<S>(const ContactLaw<S>&, const std::vector<S>&,                   \
+/// The explicit instantiations for the scalar type \p S, compiled once per scalar type: declared with
+/// \p EXTERN = `extern` here, defined by `SHOCKCHAIN_AUDIT_TEMPLATES(, S)` in
+/// src/shockchain/instantiate_path_<scalar>.cpp.
+#define SHOCKCHAIN_AUDIT_TEMPLATES(EXTERN, S)                                                                      \
+    EXTERN template AuditResult<S> audit_history<S>(const ContactLaw<S>&, const std::vector<S>&,                   \
                                                     const std::vector<S>&, const std::vector<AuditResolution>&,   \
                                                     double, double,                                               \
                                                     const std::function<std::string(std::size_t)>&);              \
-    extern template AuditResult<S> audit_history<S>(const Scene&, PairType, const std::vector<S>&,                 \
+    EXTERN template AuditResult<S> audit_history<S>(const Scene&, PairType, const std::vector<S>&,                 \
                                                     const std::vector<S>&, const std::vector<AuditResolution>&,   \
                                                     double, double,                                               \
                                                     const std::function<std::string(std::size_t)>&);              \
-    extern template AuditResult<S> audit_history<S>(const Scene&, PairType, const std::vector<HistorySample>&,     \
+    EXTERN template AuditResult<S> audit_history<S>(const Scene&, PairType, const std::vector<HistorySample>&,     \
                                                     double, double);
-SHOCKCHAIN_AUDIT_EXTERN(double)
-SHOCKCHAIN_AUDIT_EXTERN(long double)
-SHOCKCHAIN_AUDIT_EXTERN(float128)
-SHOCKCHAIN_AUDIT_EXTERN(mp50)
-#undef SHOCKCHAIN_AUDIT_EXTERN
+SHOCKCHAIN_AUDIT_TEMPLATES(extern, double)
+SHOCKCHAIN_AUDIT_TEMPLATES(extern, long double)
+SHOCKCHAIN_AUDIT_TEMPLATES(extern, float128)
+SHOCKCHAIN_AUDIT_TEMPLATES(extern, mp50)
 
 } // namespace shockchain

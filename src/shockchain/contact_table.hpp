@@ -123,19 +123,20 @@ template <class S> std::string contact_csv(const ContactTable<S>& t, int digits)
     return os.str();
 }
 
-// Compiled once per scalar type in src/shockchain/instantiate_path_<scalar>.cpp.
-#define SHOCKCHAIN_CONTACT_TABLE_EXTERN(S)                                                                          \
-    extern template void check_elastic_unloading<S>(const ContactLaw<S>&);                                         \
-    extern template ContactTable<S> contact_table<S>(const ContactLaw<S>&, const std::vector<S>&,                  \
+/// The explicit instantiations for the scalar type \p S, compiled once per scalar type: declared with
+/// \p EXTERN = `extern` here, defined by `SHOCKCHAIN_CONTACT_TABLE_TEMPLATES(, S)` in
+/// src/shockchain/instantiate_path_<scalar>.cpp.
+#define SHOCKCHAIN_CONTACT_TABLE_TEMPLATES(EXTERN, S)                                                              \
+    EXTERN template void check_elastic_unloading<S>(const ContactLaw<S>&);                                         \
+    EXTERN template ContactTable<S> contact_table<S>(const ContactLaw<S>&, const std::vector<S>&,                  \
                                                      const std::vector<std::string>&);                             \
-    extern template ContactTable<S> contact_table<S>(const Scene&, PairType, const std::vector<S>&,               \
+    EXTERN template ContactTable<S> contact_table<S>(const Scene&, PairType, const std::vector<S>&,               \
                                                      const std::vector<std::string>&);                             \
-    extern template ContactTable<S> contact_table<S>(const Scene&, PairType, const std::vector<std::string>&);     \
-    extern template std::string contact_csv<S>(const ContactTable<S>&, int);
-SHOCKCHAIN_CONTACT_TABLE_EXTERN(double)
-SHOCKCHAIN_CONTACT_TABLE_EXTERN(long double)
-SHOCKCHAIN_CONTACT_TABLE_EXTERN(float128)
-SHOCKCHAIN_CONTACT_TABLE_EXTERN(mp50)
-#undef SHOCKCHAIN_CONTACT_TABLE_EXTERN
+    EXTERN template ContactTable<S> contact_table<S>(const Scene&, PairType, const std::vector<std::string>&);     \
+    EXTERN template std::string contact_csv<S>(const ContactTable<S>&, int);
+SHOCKCHAIN_CONTACT_TABLE_TEMPLATES(extern, double)
+SHOCKCHAIN_CONTACT_TABLE_TEMPLATES(extern, long double)
+SHOCKCHAIN_CONTACT_TABLE_TEMPLATES(extern, float128)
+SHOCKCHAIN_CONTACT_TABLE_TEMPLATES(extern, mp50)
 
 } // namespace shockchain
