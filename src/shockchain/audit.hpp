@@ -3,7 +3,7 @@
 /// Auditing another code's contact law: its overlap/force history replayed through our law (history
 /// carried) and the deviations judged per regime. The rule of `shockchain audit` and of the Python
 /// module's audit(), one implementation for both (docs/audit.md); compiled once per scalar type
-/// (src/shockchain/instantiate_path_<scalar>.cpp, declared `extern template` below).
+/// (src/shockchain/instantiate_path_\<scalar\>.cpp, declared `extern template` below).
 ///
 /// A sample fails when its deviation exceeds both the tolerance and what the input's own printed
 /// resolution explains:
@@ -151,7 +151,7 @@ AuditResult<S> audit_history(const Scene& sc, PairType type, const std::vector<H
 
 /// The explicit instantiations for the scalar type \p S, compiled once per scalar type: declared with
 /// \p EXTERN = `extern` here, defined by `SHOCKCHAIN_AUDIT_TEMPLATES(, S)` in
-/// src/shockchain/instantiate_path_<scalar>.cpp.
+/// src/shockchain/instantiate_path_\<scalar\>.cpp.
 #define SHOCKCHAIN_AUDIT_TEMPLATES(EXTERN, S)                                                                      \
     EXTERN template AuditResult<S> audit_history<S>(const ContactLaw<S>&, const std::vector<S>&,                   \
                                                     const std::vector<S>&, const std::vector<AuditResolution>&,   \

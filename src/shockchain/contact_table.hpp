@@ -3,7 +3,7 @@
 /// The composed law along a prescribed overlap path, the history carried from one overlap to the next:
 /// the table of `shockchain contact` (its CSV) and of the Python module's contact() (its arrays). One
 /// implementation for both, so that they agree bit for bit; compiled once per scalar type
-/// (src/shockchain/instantiate_path_<scalar>.cpp, declared `extern template` below).
+/// (src/shockchain/instantiate_path_\<scalar\>.cpp, declared `extern template` below).
 
 #include "shockchain/contact/regime.hpp"
 #include "shockchain/errors.hpp"
@@ -125,7 +125,7 @@ template <class S> std::string contact_csv(const ContactTable<S>& t, int digits)
 
 /// The explicit instantiations for the scalar type \p S, compiled once per scalar type: declared with
 /// \p EXTERN = `extern` here, defined by `SHOCKCHAIN_CONTACT_TABLE_TEMPLATES(, S)` in
-/// src/shockchain/instantiate_path_<scalar>.cpp.
+/// src/shockchain/instantiate_path_\<scalar\>.cpp.
 #define SHOCKCHAIN_CONTACT_TABLE_TEMPLATES(EXTERN, S)                                                              \
     EXTERN template void check_elastic_unloading<S>(const ContactLaw<S>&);                                         \
     EXTERN template ContactTable<S> contact_table<S>(const ContactLaw<S>&, const std::vector<S>&,                  \
