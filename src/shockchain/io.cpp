@@ -9,11 +9,6 @@
 
 namespace shockchain {
 
-template std::string fmt<double>(const double&, int);
-template std::string fmt<long double>(const long double&, int);
-template std::string fmt<float128>(const float128&, int);
-template std::string fmt<mp50>(const mp50&, int);
-
 void atomic_write(const std::filesystem::path& path, const std::string& content)
 {
     namespace fs = std::filesystem;

@@ -48,10 +48,4 @@ template <class F> decltype(auto) with_precision(const std::string& precision, F
     throw UsageError("--precision " + precision + ": valid values are double, long-double, float128, mp50");
 }
 
-// fmt() compiled once per scalar type in io.cpp.
-extern template std::string fmt<double>(const double&, int);
-extern template std::string fmt<long double>(const long double&, int);
-extern template std::string fmt<float128>(const float128&, int);
-extern template std::string fmt<mp50>(const mp50&, int);
-
 } // namespace shockchain
