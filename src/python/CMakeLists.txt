@@ -37,6 +37,8 @@ target_compile_options(shockchain_python PRIVATE $<$<CONFIG:Release>:-O1>)
 set_target_properties(shockchain_python PROPERTIES OUTPUT_NAME shockchain
                                                    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_include_directories(shockchain_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# binding.hpp (pybind11, numpy, the scalar types) is most of what each of the module's translation units
+# compiles: precompiled once for all of them. The header is the same text either way, so is the code.
 target_precompile_headers(shockchain_python PRIVATE binding.hpp)
 add_dependencies(shockchain_python shockchain_version)
 target_link_libraries(shockchain_python PRIVATE shockchain_scene_export shockchain_warnings)
