@@ -37,9 +37,10 @@ target_compile_options(shockchain_python PRIVATE $<$<CONFIG:Release>:-O1>)
 set_target_properties(shockchain_python PROPERTIES OUTPUT_NAME shockchain
                                                    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_include_directories(shockchain_python PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# binding.hpp (pybind11, numpy, the scalar types) is most of what each of the module's translation units
-# compiles: precompiled once for all of them. The header is the same text either way, so is the code.
-target_precompile_headers(shockchain_python PRIVATE binding.hpp)
+# Parsing pybind11, numpy and the scalar types is most of what each of the module's sources costs to
+# compile: they are compiled as two unity translation units of three sources each (CMake's UNITY_BUILD),
+# so that it is parsed twice, not six times. The names in the sources' anonymous namespaces are distinct.
+set_target_properties(shockchain_python PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 3)
 add_dependencies(shockchain_python shockchain_version)
 target_link_libraries(shockchain_python PRIVATE shockchain_scene_export shockchain_warnings)
 
