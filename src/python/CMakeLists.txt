@@ -30,8 +30,8 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND OR NOT Python3_EXECUTABLE)
 endif()
 
 pybind11_add_module(shockchain_python MODULE NO_EXTRAS binding.cpp module.cpp contact.cpp audit.cpp run.cpp run_files.cpp)
-# -O1: the module's own code converts arguments and evaluates the law along a path; run() calls the
-# support library's simulate(), compiled at the build type's -O3. -O1 computes the values of -O3 (no
+# -O1: the module's own code converts arguments and results; the law along a path (contact_table(),
+# audit_history()) and run()'s simulate() are the support library's, compiled at the build type's -O3. -O1 computes the values of -O3 (no
 # fast-math, no floating-point contraction) at about 40 % less compile time.
 target_compile_options(shockchain_python PRIVATE $<$<CONFIG:Release>:-O1>)
 set_target_properties(shockchain_python PROPERTIES OUTPUT_NAME shockchain

@@ -97,7 +97,7 @@ std::string pair_text(py::handle pair);
 /// adhesion= (True/False, or the command's "on"/"off") to "on"/"off"; ValueError with the command's text otherwise.
 std::string adhesion_text(py::handle adhesion);
 
-/// The functions of the module, one translation unit each.
+/// The functions of the module, one source file each.
 void bind_contact(py::module_& m);
 void bind_audit(py::module_& m);
 void bind_run(py::module_& m);
