@@ -30,6 +30,12 @@ add_test(NAME lammps_die_compaction_1e4_spheres
          COMMAND ${_py} ${_src}/die_compaction.py $<TARGET_FILE:shockchain-lmp> ${_bin}/lammps_die_compaction.md
                  ${_bin}/lammps_die_compaction.png)
 set_tests_properties(lammps_die_compaction_1e4_spheres PROPERTIES LABELS "lammps;slow" TIMEOUT 1800)
+# The same scene compacted by a moving wall: a fixed lower wall and a piston (fix shockchain/wall), z not
+# periodic (about 9 min on the 2 cores): slow.
+add_test(NAME lammps_die_compaction_1e4_spheres_piston
+         COMMAND ${_py} ${_src}/die_compaction.py $<TARGET_FILE:shockchain-lmp> ${_bin}/lammps_die_compaction_piston.md
+                 ${_bin}/lammps_die_compaction_piston.png --piston)
+set_tests_properties(lammps_die_compaction_1e4_spheres_piston PROPERTIES LABELS "lammps;slow" TIMEOUT 2400 RUN_SERIAL ON)
 add_test(NAME lammps_bad_input_names_key_value_and_range                                     # [2 s]
          COMMAND ${_py} ${_src}/bad_input.py $<TARGET_FILE:shockchain-lmp>)
 set_tests_properties(lammps_bad_input_names_key_value_and_range PROPERTIES LABELS "lammps" TIMEOUT 120)
