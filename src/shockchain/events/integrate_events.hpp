@@ -6,7 +6,8 @@
 ///
 /// - Between switches the right-hand side is smooth, so the embedded pair integrates at its own order;
 ///   a step that ends with a guard violated is cut back to the earliest root of the violated guards,
-///   found by TOMS 748 (boost::math::tools::toms748_solve) on the step map \f$\tau \mapsto \Phi_\tau(y_0)\f$
+///   found by Newton's method safeguarded by a bracket (regula falsi when a Newton step leaves it) on the
+///   step map \f$\tau \mapsto \Phi_\tau(y_0)\f$
 ///   (one fixed step of the same method from the step start, of length \f$\tau\f$).
 /// - The hammer stop (the first zero of its velocity) is an event too: it switches the hydraulic force
 ///   off when `hydraulic.mode = until_stop` and gives the exact stop time and largest compaction.
@@ -22,7 +23,6 @@
 #include "shockchain/events/hybrid_chain.hpp"
 #include "shockchain/stability_exact.hpp"
 
-#include <boost/math/tools/toms748_solve.hpp>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_fehlberg78.hpp>
 
