@@ -60,7 +60,7 @@ template <class S> bool all_finite(const std::vector<S>& x)
 }
 
 /// What the per-step observers read off the state after a step, gathered in one place so that a backend
-/// may compute it inside its own loops (the fast backend, src/shockchain/fast/fused_step.hpp). Every
+/// may compute it its own way (the fast backend in one pass, src/shockchain/fast/scan.hpp). Every
 /// field is a maximum, a finiteness test or a first index: the same in every order of evaluation.
 template <class S> struct StepScan {
     bool finite = true;  ///< \f$F_i\f$, \f$F_H\f$, \f$u_H\f$, \f$v_H\f$ all finite
@@ -69,11 +69,12 @@ template <class S> struct StepScan {
     std::size_t front = 0;  ///< the first particle with the largest \f$|\bar F_i|\f$
 };
 
-/// The first \f$i\f$ with \f$|x_i| = m\f$, \f$m = \max(0, \max_k |x_k|)\f$ given (\p n - 1 when none: a
-/// non-finite array). The smallest such i is the same in any order (`omp simd`).
-template <class S> std::size_t first_abs_max(const S* x, std::size_t n, const S& m)
+/// The first \f$i\f$ with \f$|x_i| = \max_k |x_k|\f$ (\p n - 1 when none: a non-finite array). The smallest
+/// such i is the same in any order (`omp simd`).
+template <class S> std::size_t first_abs_max(const S* x, std::size_t n)
 {
     using std::abs;
+    const S m = max_of<MaxOp::abs>(x, x, n);
     std::size_t first = n - 1;
     if constexpr (std::is_floating_point_v<S>) {
 #pragma omp simd reduction(min : first)
@@ -82,11 +83,6 @@ template <class S> std::size_t first_abs_max(const S* x, std::size_t n, const S&
         for (std::size_t i = 0; i < n; ++i) first = abs(x[i]) == m ? std::min(first, i) : first;
     }
     return first;
-}
-/// first_abs_max() with its maximum found here.
-template <class S> std::size_t first_abs_max(const S* x, std::size_t n)
-{
-    return first_abs_max(x, n, max_of<MaxOp::abs>(x, x, n));
 }
 
 /// The StepScan of a state, one quantity at a time (the reference backend's).
@@ -253,31 +249,21 @@ public:
         e_scale_ = std::max(1e-300, to_double(ke0_));
     }
 
-    /// The trapezoid work of one half of the step: add_half_step() of power_sum().
+    /// The trapezoid work of one half of the step. The sum over the particles is taken in four
+    /// interleaved partial sums (i mod 4), added pairwise: a fixed order, the same on every machine, with
+    /// four independent chains of additions instead of one.
     void probe(const ChainState<S>& s)
     {
-        add_half_step(power_sum(s.F.data(), s.v.data(), static_cast<std::size_t>(md_.n)), s);
-    }
-
-    /// \f$\sum_i F_i v_i\f$ over the particles, in four interleaved partial sums (\f$i \bmod 4\f$) added
-    /// pairwise: a fixed order, the same on every machine, with four independent chains of additions.
-    /// (The fast backend accumulates the same four partial sums inside its own loop.)
-    static S power_sum(const S* F, const S* v, std::size_t n)
-    {
+        using std::abs;
+        const std::size_t n = static_cast<std::size_t>(md_.n);
+        const S* F = s.F.data();
+        const S* v = s.v.data();
         S p[4] = {S(0), S(0), S(0), S(0)};
         std::size_t i = 0;
         for (; i + 4 <= n; i += 4)
             for (std::size_t l = 0; l < 4; ++l) p[l] += F[i + l] * v[i + l];
         for (std::size_t l = 0; i < n; ++i, ++l) p[l] += F[i] * v[i];
-        return (p[0] + p[1]) + (p[2] + p[3]);
-    }
-
-    /// The trapezoid work of one half of the step from the particles' power sum \p particles
-    /// (power_sum() of the half-step velocities) and the hammer's.
-    void add_half_step(const S& particles, const ChainState<S>& s)
-    {
-        using std::abs;
-        S acc = particles;
+        S acc = (p[0] + p[1]) + (p[2] + p[3]);
         if (md_.hammer) acc += s.FH * s.vH;
         acc *= md_.dt / S(2);
         w_trap_ += acc;

@@ -5,7 +5,7 @@
 /// I/O: frames go to a callback. `shockchain run` and `shockchain bench` both call simulate().
 
 #include "shockchain/fast/chain_kernel.hpp"
-#include "shockchain/fast/fused_step.hpp"
+#include "shockchain/fast/scan.hpp"
 #include "shockchain/observers.hpp"
 #include "shockchain/scene_setup.hpp"
 
@@ -35,15 +35,14 @@ template <class S> using FrameSink = std::function<void(const ChainModel<S>&, co
 using Progress = std::function<void(double)>;
 
 /// One step of backend \p Backend: verlet_step() with \p audit's probe inside it (EnergyAudit::probe()),
-/// then the StepScan \p sc of the new state. The fast backend does both in its own loops for the chains
-/// it takes (fast/fused_step.hpp). Returns whether the hydraulic force was removed in this step.
+/// then the StepScan \p sc of the new state (the fast backend's in one pass, fast/scan.hpp). Returns
+/// whether the hydraulic force was removed in this step.
 template <class Backend, class S>
 bool step_and_scan(const ChainModel<S>& md, ChainState<S>& st, EnergyAudit<S>& audit, StepScan<S>& sc)
 {
-    if constexpr (std::is_same_v<Backend, fast::Backend>)
-        if (fast::fused_step_applies(md)) return fast::fused_step(md, st, audit, sc);
     const bool switched = verlet_step<true, Backend>(md, st, [&](const ChainState<S>& s) { audit.probe(s); });
-    sc = scan_step(md, st);
+    if constexpr (std::is_same_v<Backend, fast::Backend> && std::is_floating_point_v<S>) sc = fast::scan_step(md, st);
+    else sc = scan_step(md, st);
     return switched;
 }
 
