@@ -12,10 +12,8 @@ same times). Reference: Odeint RKF78 (step doubling) in long double at rel_tol 1
    max compaction of events runs at rel_tol 1e-8 .. 1e-12 (GSL, double) and of Verlet at f_t = 0.01, 0.005, 0.0025.
 Usage: convergence.py path/to/shockchain path/to/events_run out.md [--quick]
 """
-import json
 import math
 import os
-import subprocess
 import sys
 import tempfile
 
@@ -24,6 +22,7 @@ import numpy as np
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "analytic"))
 import scrun  # noqa: E402
+import convergence_runs as cr  # noqa: E402
 
 shockchain, events_run, out_md = sys.argv[1], sys.argv[2], sys.argv[3]
 quick = "--quick" in sys.argv
@@ -32,44 +31,15 @@ END = "1.50203704833984375e-05"  # 126 * 2^-23 s = 15.02 us exactly (a decimal e
 SCENES = {"paper scene (adhesion on)": ["adhesion.enabled=true"],
           "paper scene (adhesion off)": ["adhesion.enabled=false"]}
 TMP = tempfile.mkdtemp(prefix="evconv_")
+runner = cr.Runner(shockchain, events_run, TMP, T)
 
 
 def ev(sets, tol, precision="double", backend="odeint", end=END, sample=repr(T), forces=True):
-    f = os.path.join(TMP, f"f_{len(os.listdir(TMP))}.csv")
-    cmd = [events_run, scrun.PAPER_SCENE, "--precision", precision, "--backend", backend, "--tol", tol,
-           "--end", end, "--sample", sample]
-    for s in sets:
-        cmd += ["--set", s]
-    if forces:
-        cmd += ["--forces", f]
-    p = subprocess.run(cmd, capture_output=True, text=True, check=True)
-    d = json.loads(p.stdout)
-    d["cmd"] = " ".join(os.path.basename(c) if i == 0 else c for i, c in enumerate(cmd) if c != f)
-    if forces:
-        a = np.loadtxt(f, delimiter=",", skiprows=1)
-        d["t"], d["F"] = a[:, 0], a[:, 1:]
-        os.remove(f)
-    return d
+    return runner.events(sets, tol, end, precision=precision, backend=backend, sample=sample, forces=forces)
 
 
 def verlet(sets, dt=None, ft=None, end=END, forces=True):
-    st = {k: v for k, v in (s.split("=", 1) for s in sets)}
-    st.update({"time.end_s": end, "output.interval_s": repr(T), "output.particles": "false"})
-    if not forces:
-        st["output.contacts"] = "false"
-    if dt is not None:
-        st["time.dt_s"] = repr(dt)
-    else:
-        st["time.f_t"] = ft
-
-    def read(out):
-        c = np.genfromtxt(os.path.join(out, "contacts.csv"), delimiter=",", names=True, dtype=None, encoding=None,
-                          usecols=(0, 1, 3))
-        nc = int(c["contact"].max()) + 1
-        nt = len(c) // nc
-        return c["time_s"].reshape(nt, nc)[:, 0], c["force_N"].reshape(nt, nc)
-    r = scrun.run(shockchain, scrun.PAPER_SCENE, st, read=read if forces else None)
-    return r
+    return runner.verlet(sets, end, dt=dt, ft=ft, forces=forces)
 
 
 lines = ["## Events integrator: convergence and the Verlet runs' error against it", "",
