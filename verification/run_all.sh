@@ -114,6 +114,9 @@ tmp=$(mktemp)
   echo "bounds it) are in [events](events.md), made by \`verification/events/convergence.py\` (by hand:"
   echo "\`ctest -L manual\`). \`tests/cli/events_run.sh\` checks in every test run that events at rel_tolerance"
   echo "1e-8 and Verlet at f_t = 0.0025 agree to 1e-5 on the hammer stop, the largest force and the compaction."
+  echo "The whole 250 us horizon (pointwise up to the stop, the time the runs part after it, and the statistics"
+  echo "they still share) is [events_horizon_250us](verification/events_horizon_250us.md), made by"
+  echo "\`verification/events/horizon_250us.py\` (ctest \`events_horizon_250us_study\`, label \`slow\`)."
   echo
   echo "## Scope"
   echo
