@@ -36,7 +36,8 @@ target_link_libraries(shockchain_test_pch PRIVATE shockchain_test_support)
 # speed matters, the command, the support library and the LAMMPS style, keeps the build type's -O3.
 set(SHOCKCHAIN_TEST_OPT $<$<CONFIG:Release>:-O1>)
 target_compile_options(shockchain_test_pch PRIVATE ${SHOCKCHAIN_TEST_OPT})
-target_compile_options(shockchain_catch_main PRIVATE ${SHOCKCHAIN_TEST_OPT})
+# The Catch2 main (the test runner: command line, reporters) runs no code under test: -O0.
+target_compile_options(shockchain_catch_main PRIVATE $<$<CONFIG:Release>:-O0>)
 target_precompile_headers(shockchain_test_pch PRIVATE support/pch.hpp)
 
 # shockchain_catch_test(<name> SOURCES <files...> CATEGORIES <tags...> [LIBS <targets...>])
