@@ -3,6 +3,8 @@
 run(bin, scene, sets, precision=None, keep=None): runs `shockchain run` in a temporary directory (or
   `keep`), returns (summary dict, output dir or None, wall seconds, exit code, stderr).  With keep=None
   the CSV files are read by the callback `read(dir)` before the directory is removed.
+read_contact_forces(dir), run_on_grid(bin, sets, end, sample, ...): the contact forces of a run; a run of the
+  paper scene whose frames land on a sample grid.
 machine(): one line naming the CPU, core count and kernel, for the fragments.
 """
 import json
@@ -60,6 +62,31 @@ def run(shockchain, scene, sets, precision=None, read=None, check=True, timeout=
         return res
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def read_contact_forces(out):
+    """The contact forces of a run's contacts.csv: (sample times, forces [sample, contact])."""
+    import numpy as np
+    c = np.genfromtxt(os.path.join(out, "contacts.csv"), delimiter=",", names=True, dtype=None, encoding=None,
+                      usecols=(0, 1, 3))
+    nc = int(c["contact"].max()) + 1
+    nt = len(c) // nc
+    return c["time_s"].reshape(nt, nc)[:, 0], c["force_N"].reshape(nt, nc)
+
+
+def run_on_grid(shockchain, sets, end, sample, dt=None, ft=None, forces=True, precision=None, check=True):
+    """`shockchain run` of the paper scene to \p end with output every \p sample seconds and the step dt (or
+    f_t); with a dt of sample / 2^j the frames land on the grid k * sample. With \p forces, r["data"] is
+    read_contact_forces() of the run."""
+    st = dict(sets, **{"time.end_s": end, "output.interval_s": repr(sample), "output.particles": "false"})
+    if not forces:
+        st["output.contacts"] = "false"
+    if dt is not None:
+        st["time.dt_s"] = repr(dt)
+    else:
+        st["time.f_t"] = ft
+    return run(shockchain, PAPER_SCENE, st, precision=precision, read=read_contact_forces if forces else None,
+               check=check)
 
 
 def machine():

@@ -39,22 +39,8 @@ class Runner:
         return d
 
     def verlet(self, sets, end, dt=None, ft=None, forces=True):
-        st = {k: v for k, v in (s.split("=", 1) for s in sets)}
-        st.update({"time.end_s": end, "output.interval_s": repr(self.sample), "output.particles": "false"})
-        if not forces:
-            st["output.contacts"] = "false"
-        if dt is not None:
-            st["time.dt_s"] = repr(dt)
-        else:
-            st["time.f_t"] = ft
-
-        def read(out):
-            c = np.genfromtxt(os.path.join(out, "contacts.csv"), delimiter=",", names=True, dtype=None,
-                              encoding=None, usecols=(0, 1, 3))
-            nc = int(c["contact"].max()) + 1
-            nt = len(c) // nc
-            return c["time_s"].reshape(nt, nc)[:, 0], c["force_N"].reshape(nt, nc)
-        r = scrun.run(self.shockchain, scrun.PAPER_SCENE, st, read=read if forces else None)
+        r = scrun.run_on_grid(self.shockchain, dict(x.split("=", 1) for x in sets), end, self.sample, dt=dt, ft=ft,
+                              forces=forces)
         if self.hydraulic_force_N is None:
             self.hydraulic_force_N = r["summary"]["hydraulic_force_N"]
         return r

@@ -12,7 +12,6 @@ chain it sits.  The CSV and JSON files print 17 significant digits, so differenc
 relative (long double against float128 at early times) are at the print resolution.
 Usage: precision_ladder.py path/to/shockchain out.md [--long]
 """
-import math
 import os
 import sys
 
@@ -28,13 +27,7 @@ OBS = ["front_speed_m_per_s", "max_contact_force_N", "max_compaction_m", "ke_rat
        "time_shock_at_dead_end_s", "energy_balance_max_rel", "verlet_identity_rel", "stability_margin_min"]
 
 
-def read_forces(out):
-    c = np.genfromtxt(os.path.join(out, "contacts.csv"), delimiter=",", names=True, dtype=None,
-                      encoding=None, usecols=(0, 1, 3))
-    t, j, F = c["time_s"], c["contact"], c["force_N"]
-    nc = int(j.max()) + 1
-    nt = len(t) // nc
-    return t.reshape(nt, nc)[:, 0], F.reshape(nt, nc)
+read_forces = scrun.read_contact_forces
 
 
 def first(v):

@@ -34,14 +34,6 @@ OBS = ["max_contact_force_N", "max_compaction_m", "ke_ratio_at_dead_end", "time_
        "front_speed_m_per_s"]
 
 
-def read_forces(out):
-    c = np.genfromtxt(os.path.join(out, "contacts.csv"), delimiter=",", names=True, dtype=None, encoding=None,
-                      usecols=(0, 1, 3))
-    nc = int(c["contact"].max()) + 1
-    nt = len(c) // nc
-    return c["time_s"].reshape(nt, nc)[:, 0], c["force_N"].reshape(nt, nc)
-
-
 def val(s, o):
     v = s.get(o)
     if isinstance(v, list):
@@ -50,15 +42,7 @@ def val(s, o):
 
 
 def go(sets, prec, dt=None, ft=None, forces=True):
-    st = dict(sets, **{"time.end_s": END, "output.interval_s": repr(T), "output.particles": "false"})
-    if not forces:
-        st["output.contacts"] = "false"
-    if dt is not None:
-        st["time.dt_s"] = repr(dt)
-    else:
-        st["time.f_t"] = ft
-    r = scrun.run(shockchain, scrun.PAPER_SCENE, st, precision=prec, read=read_forces if forces else None,
-                  check=False)
+    r = scrun.run_on_grid(shockchain, sets, END, T, dt=dt, ft=ft, forces=forces, precision=prec, check=False)
     if r["rc"] not in (0, 3):
         raise RuntimeError(r["stderr"])
     return r
