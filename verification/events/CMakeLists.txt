@@ -4,14 +4,14 @@ target_link_libraries(events_run PRIVATE shockchain_lib shockchain_events_gsl sh
 add_dependencies(events_run shockchain_version)  # the provenance header names the build
 
 # Golden trajectories (verification/reference/events/): the pair rebuilt in every run; the paper scene's
-# rebuild (mp50, about 27 min on the 2-core machine) by hand: `ctest -L manual` (label manual, outside both
+# rebuild (mp50, 30 to 60 min on the 2-core machine) by hand: `ctest -L manual` (label manual, outside both
 # tiers of tests/run.sh).
 add_test(NAME events_golden_pair_impact_rebuilds
          COMMAND ${CMAKE_SOURCE_DIR}/verification/reference/events/check.sh $<TARGET_FILE:events_run>)
 set_tests_properties(events_golden_pair_impact_rebuilds PROPERTIES LABELS "verification" TIMEOUT 120)
 add_test(NAME events_golden_paper_15us_rebuilds
          COMMAND ${CMAKE_SOURCE_DIR}/verification/reference/events/check.sh $<TARGET_FILE:events_run> --paper)
-set_tests_properties(events_golden_paper_15us_rebuilds PROPERTIES LABELS "verification;slow;manual" TIMEOUT 3600)
+set_tests_properties(events_golden_paper_15us_rebuilds PROPERTIES LABELS "verification;slow;manual" TIMEOUT 7200)
 # The convergence study of docs/events.md (~10 min): by hand, `ctest -L manual`.
 add_test(NAME events_convergence_study
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/convergence.py $<TARGET_FILE:shockchain>

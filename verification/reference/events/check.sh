@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # ctest check of the golden trajectories of the events integrator: rebuild them (generate.sh) and compare
 # with the committed files. Usage: check.sh path/to/events_run [--paper]
-# The pair is always rebuilt (~1 s); with --paper also the paper scene (~10 min, ctest label `slow`).
+# The pair is always rebuilt (~1 s); with --paper also the paper scene (30 to 60 min on the 2-core machine,
+# ctest label `manual`).
 # Pass criterion: the same sample times, and every force within 1e-30 max|F| of the committed value.
 # The files are converged to ~1e-21 (N steps x rel_tolerance 1e-25, docs/events.md); a rebuild by the same
 # code differs only by rounding (mp50: eps = 1.1e-50, amplified by the steps to < 1e-40), so 1e-30 is a

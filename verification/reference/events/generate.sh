@@ -2,7 +2,7 @@
 # Golden trajectories of the events integrator (issue 22, docs/events.md): converged solutions of the
 # model, in cpp_bin_float_50 at rel_tolerance 1e-25, each file with a provenance header.
 #   paper_15us_mp50.csv  the paper scene (paper_figures/scenes/paper2011.toml), contact forces and hammer
-#                        state every 2^-22 s up to 126 * 2^-23 s = 15.02 us (~10 min on the 2-core machine)
+#                        state every 2^-22 s up to 126 * 2^-23 s = 15.02 us (30 to 60 min on the 2-core machine)
 #   pair_impact_mp50.csv two paper particles (adhesion on) at 10 m/s, forces every 2^-27 s up to 2 us (~1 s)
 # Usage: verification/reference/events/generate.sh [path/to/events_run] [out_dir] [--pair-only]
 set -euo pipefail
