@@ -19,7 +19,6 @@ import scrun  # noqa: E402
 class Runner:
     def __init__(self, shockchain, events_run, tmp, sample):
         self.shockchain, self.events_run, self.tmp, self.sample = shockchain, events_run, tmp, sample
-        self.hydraulic_force_N = None  # from the first Verlet run's summary
 
     def events(self, sets, tol, end, precision="double", backend="odeint", sample=None, forces=True):
         f = os.path.join(self.tmp, f"f_{len(os.listdir(self.tmp))}.csv")
@@ -39,8 +38,5 @@ class Runner:
         return d
 
     def verlet(self, sets, end, dt=None, ft=None, forces=True):
-        r = scrun.run_on_grid(self.shockchain, dict(x.split("=", 1) for x in sets), end, self.sample, dt=dt, ft=ft,
-                              forces=forces)
-        if self.hydraulic_force_N is None:
-            self.hydraulic_force_N = r["summary"]["hydraulic_force_N"]
-        return r
+        return scrun.run_on_grid(self.shockchain, dict(x.split("=", 1) for x in sets), end, self.sample, dt=dt,
+                                 ft=ft, forces=forces)

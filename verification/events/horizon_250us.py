@@ -11,8 +11,7 @@ After the hammer stops (t_stop = 102.9 us) the chain's vibration is chaotic, so 
 2. Statistics after the stop, which runs that have parted pointwise still share: over [t_stop, end], the
    time mean of the wall's and of the tool's contact force and the RMS fluctuation of the wall force; the
    spread of each over the runs. Beside each, the standard error of the means of its five sub-windows,
-   which says how far the window is from a stationary time average (the slow hammer-chain motion has a
-   period of the order of the window).
+   which says whether the window is long enough for a stationary time average.
 3. The located observables of the whole run (hammer stop time, largest force, largest compaction) against
    the reference.
 Checks (exit status 1 when one fails), the criteria of issue 22 on the paper scene (adhesion on): events
