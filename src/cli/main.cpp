@@ -46,7 +46,8 @@ int main(int argc, char** argv)
     run->add_flag("--quiet", ra.quiet, "no progress bar or summary on stderr");
     run->add_flag("--force", ra.force, "replace an existing output directory");
     run->add_option("--backend", ra.backend,
-                    "reference | fast: the particle-contact loop (fast: the same bits, tests/fast/)")
+                    "reference | fast: the particle-contact loop (fast: the same bits, tests/fast/); with "
+                    "time.integrator = events, the events integrator (fast: within the run's tolerance, docs/events.md)")
         ->capture_default_str();
 
     cli::AuditArgs aa;

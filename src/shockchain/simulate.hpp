@@ -148,16 +148,17 @@ RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::a
 
 /// simulate() with time.integrator = events: src/shockchain/events/simulate_events.hpp, compiled in the
 /// same translation units as simulate() (src/shockchain/instantiate_*.cpp).
+/// \p backend: BackendKind::fast takes the fast events backend (src/shockchain/fast/events.hpp).
 template <class S>
-RunSummary simulate_events(const RunSetup<S>& r, const FrameSink<S>& sink, const std::atomic<bool>* interrupted,
-                           const Progress& progress);
+RunSummary simulate_events(BackendKind backend, const RunSetup<S>& r, const FrameSink<S>& sink,
+                           const std::atomic<bool>* interrupted, const Progress& progress);
 
 /// simulate() with the backend named by \p backend.
 template <class S>
 RunSummary simulate(BackendKind backend, const RunSetup<S>& r, const FrameSink<S>& sink,
                     const std::atomic<bool>* interrupted, const Progress& progress)
 {
-    if (r.events) return simulate_events(r, sink, interrupted, progress);
+    if (r.events) return simulate_events(backend, r, sink, interrupted, progress);
     return backend == BackendKind::fast ? simulate<fast::Backend>(r, sink, interrupted, progress)
                                         : simulate<ReferenceBackend>(r, sink, interrupted, progress);
 }

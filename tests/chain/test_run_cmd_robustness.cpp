@@ -235,6 +235,35 @@ TEST_CASE("shockchain run --backend fast writes the files of --backend reference
     }
 }
 
+TEST_CASE("shockchain run --backend fast with time.integrator = events names the backend and locates the same switches",
+          "[cli]")
+{
+    // The fast events backend differs from the reference within the run's tolerance, not bit for bit
+    // (tests/fast/test_fast_events.cpp bounds it); here the command: it is taken, named in summary.json, and
+    // locates the reference's switches.
+    const fs::path dir = fresh_dir("events_backends");
+    const fs::path scene = write_scene(dir, "good.toml", good_scene());
+    const auto located = [](const std::string& j) {
+        std::smatch m;
+        REQUIRE(std::regex_search(j, m, std::regex("\"events_located\": ([0-9]+)")));
+        return std::stol(m[1]);
+    };
+    std::string sum[2];
+    for (int b = 0; b < 2; ++b) {
+        const fs::path out = dir / (b ? "fast" : "reference");
+        REQUIRE(run_cli({"run", scene.string(), "--out", out.string(), "--backend", b ? "fast" : "reference", "--quiet",
+                         "--set", "time.end_s=2e-6", "--set", "time.integrator=events", "--set", "time.rel_tolerance=1e-9"},
+                        dir)
+                    .exit_code == exit_ok);
+        sum[b] = slurp(out / "summary.json");
+        CHECK_THAT(sum[b], Contains("\"integrator\": \"events\""));
+    }
+    CHECK_THAT(sum[0], Contains("\"backend\": \"reference\""));
+    CHECK_THAT(sum[1], Contains("\"backend\": \"fast\""));
+    CHECK(located(sum[0]) > 10);
+    CHECK(located(sum[1]) == located(sum[0]));
+}
+
 TEST_CASE("shockchain run interrupted by SIGINT exits non-zero and leaves no output", "[cli]")
 {
     const fs::path dir = fresh_dir("sigint");

@@ -4,6 +4,10 @@
 # - test_fast_backend: fast::Backend against ReferenceBackend, bit for bit (the same arithmetic): the
 #   particle-contact loop on generated states, and whole runs (summary and every frame) on every scene of
 #   paper_figures/scenes/ and on the Hertz chain of the LAMMPS cross-code check.
+# - test_fast_events: the fast events backend (src/shockchain/fast/events.hpp) against the reference
+#   events integrator, within derived bounds (the right-hand side; whole runs: the same events).
+# - test_atan_unit: src/shockchain/fast/atan_unit.hpp within its derived 0.91 ulp, and its coefficients
+#   against verification/precision/atan_coefficients.py (atan_coefficients_match.sh).
 # - With SHOCKCHAIN_FAST_F128 only: test_f128_arith (src/shockchain/fast/f128_arith.cpp against libgcc,
 #   bit for bit) and the machine-code check that the binary's float128 arithmetic is the wrapped one.
 
@@ -20,6 +24,13 @@ inline const char* const hertz_chain = \"${PROJECT_SOURCE_DIR}/verification/cros
 
 shockchain_catch_test(test_fast_backend SOURCES test_fast_backend.cpp LIBS shockchain_lib CATEGORIES property unit)
 target_include_directories(test_fast_backend PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+shockchain_catch_test(test_fast_events SOURCES test_fast_events.cpp LIBS shockchain_lib CATEGORIES property)
+target_include_directories(test_fast_events PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+shockchain_catch_test(test_atan_unit SOURCES test_atan_unit.cpp CATEGORIES unit)
+# The coefficients of atan_unit.hpp are those verification/precision/atan_coefficients.py prints.
+add_test(NAME "fast: atan_unit coefficients"
+         COMMAND ${SHOCKCHAIN_BASH} ${CMAKE_CURRENT_SOURCE_DIR}/atan_coefficients_match.sh)
+set_tests_properties("fast: atan_unit coefficients" PROPERTIES LABELS "unit")
 
 if(SHOCKCHAIN_FAST_F128)
   shockchain_catch_test(test_f128_arith SOURCES test_f128_arith.cpp CATEGORIES unit)

@@ -4,14 +4,17 @@
 //   events_run SCENE.toml [--set key=value]... [--precision double|long-double|float128|mp50]
 //              [--backend odeint|gsl] [--tol 1e-10] [--end 15e-6] [--sample 1e-7] [--forces FILE.csv]
 //              [--events FILE.csv]
-//              [--embedded-error] [--screen-margin X] [--header]
+//              [--embedded-error] [--screen-margin X] [--fast] [--header]
 //
 // Prints one JSON object: counters, located observables (hammer stop time, largest force and
 // compaction) and the wall time of the integration alone. --forces writes the contact forces at every
-// sample time (columns time_s, f0_N .. fN_N) with the digits of the precision.
+// sample time (columns time_s, f0_N .. fN_N) with the digits of the precision. --fast takes the fast
+// events backend's settings (src/shockchain/fast/events.hpp), as `shockchain run --backend fast`;
+// --screen-margin after it overrides its margin.
 
 #include "shockchain/events/events_api.hpp"
 #include "shockchain/events/gsl_events.hpp"
+#include "shockchain/fast/events.hpp"
 #include "shockchain/scene.hpp"
 #include "shockchain/simulate.hpp"
 #include "shockchain/stability_exact.hpp"
@@ -41,7 +44,7 @@ struct Args {
     std::string scene, precision = "double", backend = "odeint", forces, events;
     std::vector<std::string> sets;
     std::string tol = "1e-10", end = "15e-6", sample = "1e-7";
-    bool embedded = false, header = false;
+    bool embedded = false, header = false, fast = false;
     std::string margin, command;
 };
 
@@ -92,6 +95,7 @@ template <class S> int run(const Args& a)
     events::EventsOptions<S> opt;
     if (!a.events.empty()) opt.log = &log;
     opt.embedded_error = a.embedded;
+    if (a.fast) opt = fast::events_options(opt);
     if (!a.margin.empty()) opt.screen_margin = std::stod(a.margin);
     // Exact (Eigen) and local (Gershgorin) stability limits of Verlet along the trajectory, at the samples.
     // The exact limit costs O(N^2) per sample: chains of up to 2000 bodies only (as the run driver's monitor;
@@ -132,7 +136,7 @@ template <class S> int run(const Args& a)
             fe << str(e.t) << ',' << e.contact << ',' << (e.contact < 0 ? std::string("hammer_stop") : events::guard_name(e.guard))
                << ',' << str(e.h) << '\n';
     }
-    std::cout << "{\"precision\": \"" << a.precision << "\", \"backend\": \"" << a.backend << "\", \"rel_tolerance\": " << a.tol
+    std::cout << "{\"precision\": \"" << a.precision << "\", \"backend\": \"" << a.backend << "\", \"fast\": " << (a.fast ? "true" : "false") << ", \"rel_tolerance\": " << a.tol
               << ", \"end_time_s\": " << a.end << ", \"steps_accepted\": " << stats.steps_accepted
               << ", \"steps_rejected\": " << stats.steps_rejected << ", \"events_located\": " << stats.events_located
               << ", \"rhs_evaluations\": " << stats.rhs_evaluations << ", \"root_steps\": " << stats.root_steps
@@ -175,6 +179,7 @@ int main(int argc, char** argv)
         else if (s == "--forces") a.forces = next();
         else if (s == "--events") a.events = next();
         else if (s == "--embedded-error") a.embedded = true;
+        else if (s == "--fast") a.fast = true;
         else if (s == "--screen-margin") a.margin = next();
         else if (s == "--header") a.header = true;
         else if (!s.empty() && s[0] == '-') {
@@ -184,7 +189,7 @@ int main(int argc, char** argv)
     }
     if (a.scene.empty()) {
         std::cerr << "usage: events_run SCENE.toml [--set k=v] [--precision P] [--backend odeint|gsl] [--tol X] [--end T] "
-                     "[--sample DT] [--forces F.csv] [--events E.csv]\n";
+                     "[--sample DT] [--forces F.csv] [--events E.csv] [--embedded-error] [--screen-margin X] [--fast] [--header]\n";
         return 2;
     }
     try {

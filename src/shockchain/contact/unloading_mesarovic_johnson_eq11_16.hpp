@@ -74,6 +74,13 @@ template <class S> S theta(const S& x, const S& s)
     }
 }
 
+/// The angle of g_bracket() by default: theta(), the library atan2 (the reference core's). A caller may
+/// pass another callable \f$(x, s) \mapsto \theta\f$ of the same accuracy (the fast backend's events
+/// right-hand side, src/shockchain/fast/events.hpp).
+struct LibraryAngle {
+    template <class S> S operator()(const S& x, const S& s) const { return theta(x, s); }
+};
+
 /// Whether g_bracket() takes its closed form at \p x (\f$x^2 \ge 1/16\f$) rather than its series.
 template <class S> bool closed_form(const S& x)
 {
@@ -85,11 +92,11 @@ template <class S> bool closed_form(const S& x)
 /// \f$s = \sqrt{1-x^2}\f$ (\f$\arcsin x\f$ as theta()). For \f$x^2 \ge 1/16\f$ the closed form
 /// \f$\theta(x, s) - xs\f$; for smaller \f$x\f$ the difference cancels, so its series
 /// \f$g = \sum_{n\ge0} \frac{2\,C_n}{2n+3} x^{2n+3}\f$, \f$C_n = \binom{2n}{n}4^{-n}\f$, is summed to the
-/// precision of \p S (from \f$g'(x) = 2x^2/\sqrt{1-x^2}\f$).
-template <class S> S g_bracket(const S& x, const S& s)
+/// precision of \p S (from \f$g'(x) = 2x^2/\sqrt{1-x^2}\f$). \p angle: \f$\arcsin x\f$ from \f$(x, s)\f$.
+template <class S, class Angle = LibraryAngle> S g_bracket(const S& x, const S& s, const Angle& angle = {})
 {
     using std::abs;
-    if (closed_form(x)) return theta(x, s) - x * s;
+    if (closed_form(x)) return angle(x, s) - x * s;
     const S x2 = x * x;
     S c = S(1), p = x2 * x, sum = S(0);
     for (int n = 0; n < 400; ++n) {
@@ -105,9 +112,10 @@ template <class S> S g_bracket(const S& x, const S& s)
 /// Repulsive part of the unloading force, the first term of eq. (15):
 /// \f[ F_u^{rep} = 2p_0a_0^2\left[\arcsin\frac{a}{a_0} - \frac{a}{a_0}\sqrt{1-\left(\frac{a}{a_0}\right)^2}\right] \f]
 /// At \f$a = a_0\f$ it equals \f$\pi p_0 a_0^2\f$, the plastic force eq. (8) at \f$h_0\f$ when \f$p_0 = 3\sigma_y\f$.
-template <class S> S force_repulsive(const S& p0, const S& a0, const S& x, const S& s)
+template <class S, class Angle = LibraryAngle>
+S force_repulsive(const S& p0, const S& a0, const S& x, const S& s, const Angle& angle = {})
 {
-    return S(2) * p0 * a0 * a0 * g_bracket(x, s);
+    return S(2) * p0 * a0 * a0 * g_bracket(x, s, angle);
 }
 
 /// Unloading force with adhesion, eq. (15): the one entry point of eq. (15) of the composed law (update()).
@@ -115,10 +123,11 @@ template <class S> S force_repulsive(const S& p0, const S& a0, const S& x, const
 ///          - 2\sqrt{2\pi w E^*}\,a^{3/2} \f]
 /// \param p0 uniform contact pressure \f$3\sigma_y\f$ [Pa] \param a0 contact radius at the end of plastic loading [m]
 /// \param A adhesion coefficient \f$2\sqrt{2\pi wE^*}\f$ (0 without adhesion)
-/// \param x \f$a/a_0\f$ [-] \param s \f$\sqrt{1-x^2}\f$ [-]
-template <class S> S force(const S& p0, const S& a0, const S& A, const S& x, const S& s)
+/// \param x \f$a/a_0\f$ [-] \param s \f$\sqrt{1-x^2}\f$ [-] \param angle \f$\arcsin x\f$ (LibraryAngle)
+template <class S, class Angle = LibraryAngle>
+S force(const S& p0, const S& a0, const S& A, const S& x, const S& s, const Angle& angle = {})
 {
-    return force_repulsive(p0, a0, x, s) + adhesion::force(A, a0 * x);
+    return force_repulsive(p0, a0, x, s, angle) + adhesion::force(A, a0 * x);
 }
 
 /// Mesarovic-Johnson parameter, eq. (11): the limit between fully elastic (\f$\chi < 1\f$) and

@@ -62,6 +62,18 @@ template <class S> struct EventsOptions {
     long long max_steps = 50'000'000;             ///< safety limit on accepted + rejected steps
     bool embedded_error = false;                  ///< Odeint: Fehlberg's embedded estimate in place of step doubling
     double screen_margin = 0.1;                   ///< see detail::drive(): excursion screening threshold
+    /// Resolve the roots of the kink guards (unload, replastify) only to \f$\sqrt{\mathrm{rel\_tol}}\,T\f$
+    /// in time, where a late switch perturbs the trajectory by \f$O(\mathrm{rel\_tol})\f$ (detail::drive());
+    /// false: every root to \f$10^{-3}\,T\,\mathrm{rel\_tol}\f$ (the reference).
+    bool kink_roots = false;
+    /// Confirm an excursion of the screen with the stepper's probe (one step of the method, error of the
+    /// order of rel_tol: an excursion that deep changes the trajectory by as much if missed) instead of a
+    /// fixed step; a root found at such a point gets its state by a fixed step. false: fixed steps.
+    bool screen_probe = false;
+    /// The angles \f$\theta_i = \arcsin x_i\f$ of eq. (15) from \f$(x_i, s_i)\f$, \f$i < n\f$, for every unloading
+    /// contact of a right-hand side at once (a loop that vectorises); nullptr: unloading::theta(), the
+    /// library atan2, contact by contact (the reference). The fast backend's: fast::events_options().
+    void (*angles)(const S* x, const S* s, S* theta, std::size_t n) = nullptr;
 };
 
 /// Initial state: every body at rest at zero displacement (every contact touching with \f$h = 0\f$),

@@ -81,6 +81,11 @@ struct GslRk8pd {
         const int status = gsl_odeiv2_step_apply(fixed_stepper, t0, tau, y1.data(), yerr.data(), nullptr, nullptr, &gs);
         if (status != GSL_SUCCESS) throw std::runtime_error(std::string("gsl_odeiv2_step_apply: ") + gsl_strerror(status));
     }
+    /// fixed(): rk8pd's single step is already the cheapest.
+    void probe(detail::Scaled<double>& sys, const vec& y0, const double& t0, const double& tau, vec& y1)
+    {
+        fixed(sys, y0, t0, tau, y1);
+    }
     void reset()
     {
         gsl_odeiv2_evolve_reset(evolve);
@@ -96,6 +101,7 @@ EventsStats<double> integrate_events_gsl(const ChainModel<double>& md, EventsSta
     if (!(rel_tol > 0) || !(rel_tol < 1))
         throw std::invalid_argument("integrate_events_gsl: rel_tol = " + std::to_string(rel_tol) + ": valid range (0, 1)");
     detail::Scaled<double> sys = make_scaled(md, st);
+    sys.angles = opt.angles;
     GslRk8pd backend(sys.dim(), rel_tol);
     return detail::drive(backend, sys, st, t_end, rel_tol, dt_sample, obs, opt);
 }

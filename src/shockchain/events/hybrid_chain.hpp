@@ -75,39 +75,81 @@ template <class S> S plastic_force(const ContactLaw<S>& law, const S& h)
     return F;
 }
 
-/// Eq. (15) on the frozen branch \f$(h_0, a_0)\f$, with \f$s = (h_0 - h)/\delta\f$ and \f$x = a/a_0 = \sqrt{1-s^2}\f$
-/// (eqs. (13)-(14)); 0 for \f$s \ge 1\f$ (opened).
+/// Where on its frozen branch an unloading contact is: \f$s = (h_0 - h)/\delta\f$ of eqs. (13)-(14), and the
+/// arguments \f$(x, s_{15})\f$ at which unloading_force() evaluates eq. (15): \f$s_{15} = s\f$ on the branch,
+/// \f$|s|\f$ beyond \f$h_0\f$ (held at 1 for \f$s < -1\f$, never on a trajectory), \f$x = \sqrt{1 - s_{15}^2}\f$.
+template <class S> struct BranchPoint {
+    S s;          ///< \f$(h_0 - h)/\delta\f$
+    S s15, x;     ///< the arguments of eq. (15) (when not opened)
+    bool opened;  ///< \f$s \ge 1\f$: no force
+    /// Whether eq. (15) takes its angle \f$\arcsin x\f$ here (not opened, and g_bracket()'s closed form).
+    bool needs_angle() const { return !opened && unloading::closed_form(x); }
+};
+
+/// \f$s_{15}\f$ of BranchPoint from \f$s < 1\f$.
+template <class S> S branch_s15(const S& s) { return s < S(0) ? (s < S(-1) ? S(1) : -s) : s; }
+
+/// The BranchPoint of mode \p c (frozen \f$(h_0, a_0)\f$) at overlap \p h.
+template <class S> BranchPoint<S> branch_point(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h)
+{
+    BranchPoint<S> b{};
+    b.s = (c.h0 - h) / branch_delta(law, c);
+    b.opened = !(b.s < S(1));
+    if (b.opened) return b;
+    b.s15 = branch_s15(b.s);
+    b.x = unloading::x_of_s(b.s15);
+    return b;
+}
+
+/// The BranchPoint with \f$s\f$ = \p s, \f$x\f$ = \p x and opened = \p opened (as branch_point() gave them).
+template <class S> BranchPoint<S> branch_point_of(const S& s, const S& x, bool opened)
+{
+    BranchPoint<S> b{};
+    b.s = s, b.x = x, b.opened = opened;
+    if (!opened) b.s15 = branch_s15(s);
+    return b;
+}
+
+/// Eq. (15) on the frozen branch \f$(h_0, a_0)\f$ at BranchPoint \p b, with \f$x = a/a_0\f$ (eqs. (13)-(14));
+/// 0 when opened (\f$s \ge 1\f$).
 ///
 /// Beyond \f$h_0\f$ (\f$s < 0\f$, reached only by the stages of a step that straddles the unloading ->
 /// plastic switch) the force is the analytic continuation of eq. (15) in \f$s\f$: with
 /// \f$g(s) = \arccos s - s\sqrt{1-s^2}\f$ the bracket of eq. (15), \f$g(-s) = \pi - g(s)\f$, so
 /// \f$F^{rep}(-s) = 2\pi p_0a_0^2 - F^{rep}(s)\f$ and the adhesion term is even in \f$s\f$. The force is
-/// then smooth across the switch, as a high-order step needs.
-template <class S> S unloading_force(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h)
+/// then smooth across the switch, as a high-order step needs. \p angle: \f$\arcsin x\f$ of eq. (15)
+/// (unloading::LibraryAngle, the reference's, by default).
+template <class S, class Angle = unloading::LibraryAngle>
+S unloading_force_at(const ContactLaw<S>& law, const ContactMode<S>& c, const BranchPoint<S>& b, const Angle& angle = {})
 {
-    const S s = (c.h0 - h) / branch_delta(law, c);
-    if (!(s < S(1))) return S(0);
+    if (b.opened) return S(0);
     const S& p0 = law.p.p0;
-    if (!(s < S(0))) {
-        const S x = unloading::x_of_s(s);
-        return law.p.adhesion ? unloading::force(p0, c.a0, law.A, x, s) : unloading::force_repulsive(p0, c.a0, x, s);
+    if (!(b.s < S(0))) {
+        return law.p.adhesion ? unloading::force(p0, c.a0, law.A, b.x, b.s15, angle)
+                              : unloading::force_repulsive(p0, c.a0, b.x, b.s15, angle);
     }
-    const S sm = s < S(-1) ? S(1) : -s;  // |s|, held at 1 far outside the branch (never on a trajectory)
-    const S x = unloading::x_of_s(sm);
-    S F = S(2) * pi<S>() * p0 * c.a0 * c.a0 - unloading::force_repulsive(p0, c.a0, x, sm);
-    if (law.p.adhesion) F += adhesion::force(law.A, c.a0 * x);
+    S F = S(2) * pi<S>() * p0 * c.a0 * c.a0 - unloading::force_repulsive(p0, c.a0, b.x, b.s15, angle);
+    if (law.p.adhesion) F += adhesion::force(law.A, c.a0 * b.x);
     return F;
 }
 
-/// The contact force of mode \p c at overlap \p h [N], compression positive.
-template <class S> S mode_force(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h)
+/// Eq. (15) of mode \p c at overlap \p h: unloading_force_at() of its branch_point().
+template <class S, class Angle = unloading::LibraryAngle>
+S unloading_force(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h, const Angle& angle = {})
+{
+    return unloading_force_at(law, c, branch_point(law, c, h), angle);
+}
+
+/// The contact force of mode \p c at overlap \p h [N], compression positive (\p angle: unloading_force()).
+template <class S, class Angle = unloading::LibraryAngle>
+S mode_force(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h, const Angle& angle = {})
 {
     switch (c.mode) {
     case Mode::separated:
     case Mode::open: return S(0);
     case Mode::elastic: return elastic_force(law, h);
     case Mode::plastic: return plastic_force(law, h);
-    case Mode::unloading: return unloading_force(law, c, h);
+    case Mode::unloading: return unloading_force(law, c, h, angle);
     }
     return S(0);
 }
@@ -122,10 +164,8 @@ template <class S> S mode_stiffness_repulsive(const ContactLaw<S>& law, const Co
     case Mode::elastic: return h > S(0) ? hertz::stiffness(law.p.E_star, law.p.R0, h) : S(0);
     case Mode::plastic: return h > S(0) ? law.k : S(0);
     case Mode::unloading: {
-        const S s = (c.h0 - h) / branch_delta(law, c);
-        if (!(s < S(1))) return S(0);
-        const S sm = s < S(0) ? (s < S(-1) ? S(1) : -s) : s;
-        return unloading::stiffness_repulsive(law.p.E_star, c.a0 * unloading::x_of_s(sm));
+        const BranchPoint<S> b = branch_point(law, c, h);
+        return b.opened ? S(0) : unloading::stiffness_repulsive(law.p.E_star, c.a0 * b.x);
     }
     }
     return S(0);

@@ -123,6 +123,11 @@ template <class S> struct Scaled {
     const std::vector<ContactMode<S>>* modes;
     const bool* hydraulic_on;
     long long* evals;
+    void (*angles)(const S*, const S*, S*, std::size_t) = nullptr;  ///< EventsOptions::angles
+    // forces() with EventsOptions::angles: the BranchPoint of each unloading contact (s, x, opened), the
+    // arguments of the angles (x, s15; (0, 1) where none is needed) and the angles.
+    mutable std::vector<S> bs, bx, ax, as, ath;
+    mutable std::vector<char> bopen;
     S T, V, L;
     std::size_t n;
 
@@ -147,10 +152,40 @@ template <class S> struct Scaled {
         if (!contact_active(*md, jj)) return S(0);
         return mode_force(law_of(*md, jj), (*modes)[j], h_of(y, j));
     }
-    /// Contact forces into \p f (size N+1).
+    /// Contact forces into \p f (size N+1). With EventsOptions::angles: first the BranchPoint of every
+    /// unloading contact, then the angles of eq. (15) of all of them at once (arguments \f$(0, 1)\f$, angle 0,
+    /// where none is needed), then the forces, each unloading one at its BranchPoint with its angle.
     void forces(const S* y, S* f) const
     {
-        for (std::size_t j = 0; j <= n; ++j) f[j] = force(y, j);
+        if (!angles) {
+            for (std::size_t j = 0; j <= n; ++j) f[j] = force(y, j);
+            return;
+        }
+        bs.resize(n + 1);
+        bx.resize(n + 1);
+        bopen.resize(n + 1);
+        ax.resize(n + 1);
+        as.resize(n + 1);
+        ath.resize(n + 1);
+        for (std::size_t j = 0; j <= n; ++j) {
+            ax[j] = S(0), as[j] = S(1);
+            if ((*modes)[j].mode != Mode::unloading || !contact_active(*md, static_cast<int>(j))) continue;
+            const BranchPoint<S> b = branch_point(law_of(*md, static_cast<int>(j)), (*modes)[j], h_of(y, j));
+            bs[j] = b.s, bx[j] = b.x, as[j] = b.s15, bopen[j] = b.opened;
+            if (b.needs_angle()) ax[j] = b.x;
+            else as[j] = S(1);
+        }
+        angles(ax.data(), as.data(), ath.data(), n + 1);
+        for (std::size_t j = 0; j <= n; ++j) {
+            if ((*modes)[j].mode != Mode::unloading || !contact_active(*md, static_cast<int>(j))) {
+                f[j] = force(y, j);
+                continue;
+            }
+            const BranchPoint<S> b = branch_point_of(bs[j], bx[j], bopen[j]);
+            // g_bracket() asks for the angle at exactly the arguments given to angles (b.x, b.s15).
+            const auto given = [&](const S&, const S&) { return ath[j]; };
+            f[j] = unloading_force_at(law_of(*md, static_cast<int>(j)), (*modes)[j], b, given);
+        }
     }
     void rhs(const S* y, S* dy, S* f) const
     {
@@ -268,6 +303,8 @@ struct Hermite {
 ///   dt the trial step in and the next trial step out;
 /// - `B::fixed(sys, y0, t0, tau, y1)`: the same method over [t0, t0 + tau] without error control, for
 ///   root finding and dense output (tau at most the accepted step, so its error is at most the step's);
+/// - `B::probe(sys, y0, t0, tau, y1)`: as fixed(), or cheaper with an error of the order of the tolerance
+///   (EventsOptions::screen_probe);
 /// - `B::reset()`: forget cached derivatives (called at every mode switch).
 ///
 /// After each accepted step [t0, t1] every guard is screened: violated at t1, or (cubic Hermite of its
@@ -363,6 +400,17 @@ EventsStats<S> drive(B& backend, Scaled<S>& sys, EventsState<S>& st, const S& t_
     S dt = opt.dt_initial > S(0) ? opt.dt_initial : initial_step(md, st, sys.V, rel_tol);
     // Root-time resolution: far below the time in which the state moves by the tolerance (T rel_tol).
     const S t_res_tol = sys.T * rel_tol / S(1000);
+    // EventsOptions::kink_roots: the resolution of a kink switch (unload: h0 fixed where hdot = 0;
+    // replastify: h reaches h0). Both forces agree at the switch and differ in slope by dk <= k_max, so a
+    // switch delta late costs a force error dk |h - h_c| <= dk |hdot| delta (replastify) or, with hdot = 0
+    // there, dk |hddot| delta^2 / 2 and an h0 lower by |hddot| delta^2 / 2 (unload). Either perturbs the
+    // velocities by about (dk/m) delta^2 V = (omega delta)^2 V, omega^2 = k_max/m of order 1/T^2 (k_max
+    // is 1.7 k on the paper scene), and the overlaps by as much in units of L: with delta = sqrt(rel_tol) T
+    // the perturbation is of order rel_tol, that of one step's local error.
+    const S kink_res = sqrt_rn(rel_tol) * sys.T;
+    const auto is_kink = [](const Candidate& c) {
+        return c.contact >= 0 && (c.guard == Guard::hdot_negative || c.guard == Guard::h_above_h0);
+    };
     // A guard whose cubic Hermite over the step comes within this fraction of its scale of 0 is checked on
     // the step map (the interpolant's error, about (omega dt)^4/384 of an oscillation's amplitude, reaches
     // 0.1 at omega dt = 2.5).
@@ -412,6 +460,7 @@ EventsStats<S> drive(B& backend, Scaled<S>& sys, EventsState<S>& st, const S& t_
         cands.clear();
         S hi = T_step;
         bool hi_is_end = true;
+        bool yhi_probe = false;  // yhi is a screen's probe (EventsOptions::screen_probe), not a fixed step
         double seed = 1;
         for (const Candidate& c : all) {
             const S g1 = candidate_value(sys, c, y.data());
@@ -433,7 +482,8 @@ EventsStats<S> drive(B& backend, Scaled<S>& sys, EventsState<S>& st, const S& t_
             // sign across the step) at the maximum of the guard itself, by regula falsi on its rate.
             ++stats.screens;
             const auto eval = [&](const S& x, S& rate) {
-                backend.fixed(sys, y0, t0, x, ytmp);
+                if (opt.screen_probe) backend.probe(sys, y0, t0, x, ytmp);
+                else backend.fixed(sys, y0, t0, x, ytmp);
                 ++stats.root_steps;
                 ++stats.screen_steps;
                 sys.rhs(ytmp.data(), dtmp.data(), ftmp.data());
@@ -465,7 +515,7 @@ EventsStats<S> drive(B& backend, Scaled<S>& sys, EventsState<S>& st, const S& t_
             if (g > S(0)) {
                 cands.push_back(c);
                 seed = std::min(seed, std::min(p.first_root(), to_double(x / T_step)));
-                if (x < hi) hi = x, hi_is_end = false, yhi = ytmp;
+                if (x < hi) hi = x, hi_is_end = false, yhi = ytmp, yhi_probe = opt.screen_probe;
             }
         }
         if (cands.empty()) {
@@ -487,9 +537,18 @@ EventsStats<S> drive(B& backend, Scaled<S>& sys, EventsState<S>& st, const S& t_
             // Newton on G(tau), safeguarded by the bracket [lo, hi] with G(lo) < 0 <= G(hi).
             S lo = S(0), Glo = G0;
             S Ghi = G_of(yhi.data(), nullptr, rate, arg);
-            const S res = std::max(t_res_tol, S(8) * eps<S>() * abs(t));
-            const S g_res = rel_tol / S(1000);
-            S x = S(seed) * T_step;
+            S res = std::max(t_res_tol, S(8) * eps<S>() * abs(t));
+            S g_res = rel_tol / S(1000);
+            // EventsOptions::kink_roots, when every candidate is a kink (unload, replastify): the root to
+            // kink_res in time, every iterate aimed res/2 past the linearised root so that one lands within
+            // (0, res] after it, and no test on g (its scale is not that of the time).
+            S push = S(0);
+            if (opt.kink_roots && std::all_of(cands.begin(), cands.end(), is_kink)) {
+                res = std::max(res, kink_res);
+                g_res = S(-1);
+                push = res / S(2);
+            }
+            S x = S(seed) * T_step + push;
             if (!(x > lo && x < hi)) x = (lo + hi) / S(2);
             S last = std::numeric_limits<S>::infinity();
             for (int it = 0; it < 200; ++it) {
@@ -498,15 +557,16 @@ EventsStats<S> drive(B& backend, Scaled<S>& sys, EventsState<S>& st, const S& t_
                 sys.rhs(ytmp.data(), dtmp.data(), ftmp.data());
                 const S g = G_of(ytmp.data(), dtmp.data(), rate, arg);
                 if (!(g < S(0))) {
-                    hi = x, Ghi = g, yhi = ytmp;
+                    hi = x, Ghi = g, yhi = ytmp, yhi_probe = false;
                     // Converged in time, or the state is within g_res of the switching surface: switching
                     // there changes the trajectory by no more than a local error of the step does.
                     if (abs(last) <= res || hi - lo <= res || g <= g_res) break;
+                    if (push > S(0) && rate > S(0) && g / rate <= res) break;  // within res after the root
                 } else {
                     lo = x, Glo = g;
                     if (hi - lo <= res) break;
                 }
-                S next = rate > S(0) ? x - g / rate : std::numeric_limits<S>::quiet_NaN();
+                S next = rate > S(0) ? x - g / rate + push : std::numeric_limits<S>::quiet_NaN();
                 if (g < S(0) && abs(next - x) <= res) next = x + res;  // step across the root
                 if (!(next > lo && next < hi)) {
                     next = lo - Glo * (hi - lo) / (Ghi - Glo);  // regula falsi
@@ -516,6 +576,10 @@ EventsStats<S> drive(B& backend, Scaled<S>& sys, EventsState<S>& st, const S& t_
                 x = next;
             }
             tau = hi;
+            if (yhi_probe) {  // the root is a screen's point: its state by a fixed step, as every other root's
+                backend.fixed(sys, y0, t0, hi, yhi);
+                ++stats.root_steps;
+            }
         }
         if (tau == S(0)) {
             if (++zero_events > zero_events_max)
@@ -667,6 +731,15 @@ template <class S> struct OdeintRkf78 {
         if (estimate == ErrorEstimate::embedded) rk.do_step(rhs, y0, t0, y1, tau);
         else two_halves(rhs, y0, t0, tau, y1);
     }
+    /// One step of the method over [t0, t0 + tau] (EventsOptions::screen_probe): with step doubling, the
+    /// single step whose difference from the two halves the error control held within the tolerance, so
+    /// its error is of the order of the tolerance, at a third of the cost of fixed().
+    void probe(detail::Scaled<S>& sys, const vec& y0, const S& t0, const S& tau, vec& y1)
+    {
+        const Rhs rhs{&sys, &f_scratch};
+        y1.resize(y0.size());
+        rk.do_step(rhs, y0, t0, y1, tau);
+    }
     void reset() {}
 };
 
@@ -697,6 +770,7 @@ EventsStats<S> integrate_events(const ChainModel<S>& md, EventsState<S>& st, S t
         throw std::invalid_argument("integrate_events: rel_tol = " + std::to_string(to_double(rel_tol)) +
                                     ": valid range (0, 1)");
     detail::Scaled<S> sys = make_scaled(md, st);
+    sys.angles = opt.angles;
     OdeintRkf78<S> backend(rel_tol, opt.embedded_error ? ErrorEstimate::embedded : ErrorEstimate::richardson);
     return detail::drive(backend, sys, st, t_end, rel_tol, dt_sample, obs, opt);
 }

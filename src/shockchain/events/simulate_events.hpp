@@ -10,9 +10,11 @@
 ///   resolution is `output.interval_s` (set it to about 1 ns for the paper scene's front);
 /// - the discrete energy identity and the Gershgorin margin belong to the Verlet scheme: NaN here; the
 ///   exact critical step of the linearised chain is evaluated at every sample;
-/// - summary.json adds `events_located`, `steps_accepted`, `steps_rejected` (docs/events.md).
+/// - summary.json adds `events_located`, `steps_accepted`, `steps_rejected` (docs/events.md);
+/// - `--backend fast` takes the fast events backend (src/shockchain/fast/events.hpp).
 
 #include "shockchain/events/integrate_events.hpp"
+#include "shockchain/fast/events.hpp"
 #include "shockchain/simulate.hpp"
 
 #include <chrono>
@@ -21,8 +23,8 @@
 namespace shockchain {
 
 template <class S>
-RunSummary simulate_events(const RunSetup<S>& r, const FrameSink<S>& sink, const std::atomic<bool>* interrupted,
-                           const Progress& progress)
+RunSummary simulate_events(BackendKind backend, const RunSetup<S>& r, const FrameSink<S>& sink,
+                           const std::atomic<bool>* interrupted, const Progress& progress)
 {
     using namespace events;
     const ChainModel<S>& md = r.model;
@@ -36,6 +38,10 @@ RunSummary simulate_events(const RunSetup<S>& r, const FrameSink<S>& sink, const
     std::vector<EventRecord<S>> log;
     EventsOptions<S> opt;
     opt.log = &log;
+    if (backend == BackendKind::fast) {
+        opt = fast::events_options(opt);
+        out.backend = fast::Backend::name;
+    }
     double exact_min = INFINITY;  // the exact critical step of the linearised chain at the samples [s]
     S uH_stop = S(0);  // hammer displacement at the located stop, for the hydraulic work of until_stop
     std::size_t logged = 0;
