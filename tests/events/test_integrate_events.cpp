@@ -11,6 +11,7 @@
 /// E^{-1/10}); hence |delta u| <= N rel_tol L and |delta v| <= N rel_tol V. A time located on a switching
 /// function h = 0 crossed at speed |hdot| errs by |delta h| / |hdot|. Each bound is stated where it is used.
 #include "events_paths.hpp"
+#include "support/events_runs.hpp"
 
 #include "shockchain/events/gsl_events.hpp"
 #include "shockchain/events/integrate_events.hpp"
@@ -38,14 +39,7 @@ template <class S> RunSetup<S> pair_setup(const std::string& model, const std::s
     return make_setup<S>(sc);
 }
 
-/// The events of one contact, in order.
-template <class S> std::vector<Guard> guards_of(const std::vector<EventRecord<S>>& log, int contact)
-{
-    std::vector<Guard> g;
-    for (const auto& e : log)
-        if (e.contact == contact) g.push_back(e.guard);
-    return g;
-}
+using test::events::guards_of;
 
 /// Hertz pair: the contact time \f$t_c = 2 (h_{max}/v) \int_0^1 dx/\sqrt{1 - x^{5/2}} = \tfrac45 (h_{max}/v) B(\tfrac25, \tfrac12)\f$ with
 /// \f$h_{max} = (15 m^* v^2 / (16 E^* \sqrt{R_0}))^{2/5}\f$, \f$m^* = m/2\f$, from the energy integral of
@@ -130,38 +124,21 @@ namespace {
 /// \p t_end, and the bound on their difference.
 void cross_check(bool adhesion, double t_end, double tol, bool pair = false)
 {
-    Scene sc = Scene::from_file(test::events::paths::paper_scene);
-    sc.set(std::string("adhesion.enabled=") + (adhesion ? "true" : "false"));
-    if (pair)  // two paper particles at 10 m/s, no hammer, no wall
-        for (const char* s : {"chain.count=2", "hammer.enabled=false", "wall.enabled=false", "chain.first_velocity_m_per_s=10"})
-            sc.set(s);
-    const RunSetup<double> r = make_setup<double>(sc);
+    const RunSetup<double> r = test::events::paper_setup(test::events::paths::paper_scene, adhesion, pair);
     const auto& md = r.model;
-    std::vector<std::vector<double>> fo, fg;
-    double kmax = 0;
-    const auto rec = [&](std::vector<std::vector<double>>& into) {
-        return [&](double, const EventsState<double>& s) {
-            into.push_back(s.f);
-            for (int j = 0; j <= md.n; ++j)
-                kmax = std::max(kmax, mode_stiffness_repulsive(law_of(md, j), s.modes[std::size_t(j)], s.h[std::size_t(j)]));
-        };
-    };
+    test::events::ForceHistory fo, fg;
     std::vector<EventRecord<double>> lo, lg;
     EventsOptions<double> oo, og;
     oo.log = &lo;
     og.log = &lg;
     EventsState<double> so = initial_events_state(md, r.v0, r.v_first), sg = so;
-    const auto a = integrate_events(md, so, t_end, tol, 1e-7, rec(fo), oo);
-    const auto b = integrate_events_gsl(md, sg, t_end, tol, 1e-7, rec(fg), og);
-    REQUIRE(fo.size() == fg.size());
+    const auto a = integrate_events(md, so, t_end, tol, 1e-7, fo.recorder(md), oo);
+    const auto b = integrate_events_gsl(md, sg, t_end, tol, 1e-7, fg.recorder(md), og);
+    REQUIRE(fo.f.size() == fg.f.size());
     REQUIRE(a.events_located == b.events_located);
     for (int j = 0; j <= md.n; ++j) REQUIRE(guards_of(lo, j) == guards_of(lg, j));
-    double fmax = 0, dmax = 0;
-    for (std::size_t i = 0; i < fo.size(); ++i)
-        for (std::size_t j = 0; j < fo[i].size(); ++j) {
-            fmax = std::max(fmax, std::abs(fg[i][j]));
-            dmax = std::max(dmax, std::abs(fo[i][j] - fg[i][j]));
-        }
+    const test::events::HistoryDifference d = test::events::difference(fg, fo);
+    const double fmax = d.f_max, dmax = d.largest, kmax = std::max(fo.k_max, fg.k_max);
     // Each run's displacements err by at most N rel_tol L (the flow's amplification over these few
     // microseconds taken as 1, see the file comment), an overlap by twice that, a force by the largest
     // repulsive tangent stiffness times it (the adhesive term's stiffness exceeds it only within a few nm of

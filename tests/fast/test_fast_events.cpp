@@ -12,8 +12,8 @@
 
 #include "shockchain/events/integrate_events.hpp"
 #include "shockchain/fast/events.hpp"
-#include "shockchain/scene.hpp"
 #include "shockchain/simulate.hpp"
+#include "support/events_runs.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -29,23 +29,8 @@ namespace paths = shockchain::test::fast::paths;
 
 namespace {
 
-RunSetup<double> paper_setup(bool adhesion, bool pair = false)
-{
-    Scene sc = Scene::from_file((std::filesystem::path(paths::paper_scenes) / "paper2011.toml").string());
-    sc.set(std::string("adhesion.enabled=") + (adhesion ? "true" : "false"));
-    if (pair)  // two paper particles at 10 m/s, no hammer, no wall
-        for (const char* s : {"chain.count=2", "hammer.enabled=false", "wall.enabled=false", "chain.first_velocity_m_per_s=10"})
-            sc.set(s);
-    return make_setup<double>(sc);
-}
-
-std::vector<Guard> guards_of(const std::vector<EventRecord<double>>& log, int contact)
-{
-    std::vector<Guard> g;
-    for (const auto& e : log)
-        if (e.contact == contact) g.push_back(e.guard);
-    return g;
-}
+const std::string paper_scene = (std::filesystem::path(paths::paper_scenes) / "paper2011.toml").string();
+using test::events::guards_of;
 
 } // namespace
 
@@ -58,7 +43,7 @@ TEST_CASE("fast events right-hand side: the forces within two ulp of the angle o
     // plus ulp(F_rep), and the sum with the (identical) adhesive term by ulp(F). So
     // |dF| <= c (2^-51 theta + 2^-52 g)(1 + 2^-53) + 2^-52 (|F_rep| + |F|), c = 2 p0 a0^2.
     for (const bool adhesion : {true, false}) {
-        const RunSetup<double> r = paper_setup(adhesion);
+        const RunSetup<double> r = test::events::paper_setup(paper_scene, adhesion);
         const ChainModel<double>& md = r.model;
         const ContactLaw<double>& law = law_of(md, 1);
         std::mt19937_64 g(2026);
@@ -129,34 +114,22 @@ namespace {
 /// histories every 1e-7 s: the same events contact by contact, and the differences within the runs' bounds.
 void fast_against_reference(bool adhesion, double t_end, double tol, bool pair = false)
 {
-    const RunSetup<double> r = paper_setup(adhesion, pair);
+    const RunSetup<double> r = test::events::paper_setup(paper_scene, adhesion, pair);
     const auto& md = r.model;
-    std::vector<std::vector<double>> fr, ff;
-    double kmax = 0;
-    const auto rec = [&](std::vector<std::vector<double>>& into) {
-        return [&](double, const EventsState<double>& s) {
-            into.push_back(s.f);
-            for (int j = 0; j <= md.n; ++j)
-                kmax = std::max(kmax, mode_stiffness_repulsive(law_of(md, j), s.modes[std::size_t(j)], s.h[std::size_t(j)]));
-        };
-    };
+    test::events::ForceHistory fr, ff;
     std::vector<EventRecord<double>> lr, lf;
     EventsOptions<double> orf, off;
     orf.log = &lr;
     off.log = &lf;
     off = fast::events_options(off);
     EventsState<double> sr = initial_events_state(md, r.v0, r.v_first), sf = sr;
-    const auto a = integrate_events(md, sr, t_end, tol, 1e-7, rec(fr), orf);
-    const auto b = integrate_events(md, sf, t_end, tol, 1e-7, rec(ff), off);
-    REQUIRE(fr.size() == ff.size());
+    const auto a = integrate_events(md, sr, t_end, tol, 1e-7, fr.recorder(md), orf);
+    const auto b = integrate_events(md, sf, t_end, tol, 1e-7, ff.recorder(md), off);
+    REQUIRE(fr.f.size() == ff.f.size());
     REQUIRE(a.events_located == b.events_located);
     for (int j = -1; j <= md.n; ++j) REQUIRE(guards_of(lr, j) == guards_of(lf, j));
-    double fmax = 0, dmax = 0;
-    for (std::size_t i = 0; i < fr.size(); ++i)
-        for (std::size_t j = 0; j < fr[i].size(); ++j) {
-            fmax = std::max(fmax, std::abs(fr[i][j]));
-            dmax = std::max(dmax, std::abs(fr[i][j] - ff[i][j]));
-        }
+    const test::events::HistoryDifference d = test::events::difference(fr, ff);
+    const double fmax = d.f_max, dmax = d.largest, kmax = std::max(fr.k_max, ff.k_max);
     // As tests/events/test_integrate_events.cpp's cross-check of Odeint and GSL: each step errs by at most
     // rel_tol L in every scaled displacement (the flow's amplification over these few microseconds taken as
     // 1), and each kink switch of the fast run by as much (EventsOptions::kink_roots: a switch at most
