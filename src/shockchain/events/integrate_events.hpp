@@ -733,7 +733,7 @@ template <class S> struct OdeintRkf78 {
     }
     /// One step of the method over [t0, t0 + tau] (EventsOptions::screen_probe): with step doubling, the
     /// single step whose difference from the two halves the error control held within the tolerance, so
-    /// its error is of the order of the tolerance, at a third of the cost of fixed().
+    /// its error is of the order of the tolerance, at half the cost of fixed().
     void probe(detail::Scaled<S>& sys, const vec& y0, const S& t0, const S& tau, vec& y1)
     {
         const Rhs rhs{&sys, &f_scratch};
