@@ -34,6 +34,16 @@ add_test(NAME events_hard_cases_crosscheck
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
                  ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases.md)
 set_tests_properties(events_hard_cases_crosscheck PROPERTIES LABELS "verification;slow" TIMEOUT 3600)
+# The same cases, the reference events integrator against the fast events backend (--fast): the same
+# events, force histories within the bound (docs/events.md "The fast backend"). Quick: the pairs; full: every case (label slow).
+add_test(NAME events_hard_cases_fast_pairs
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
+                 ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases_fast_pairs.md --quick --fast)
+set_tests_properties(events_hard_cases_fast_pairs PROPERTIES LABELS "verification" TIMEOUT 120)
+add_test(NAME events_hard_cases_fast
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
+                 ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases_fast.md --fast)
+set_tests_properties(events_hard_cases_fast PROPERTIES LABELS "verification;slow" TIMEOUT 3600)
 # The events integrator (both backends) against the exact modal solution of the linear chain (~1 s).
 add_test(NAME events_linear_chain_modal
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/linear_chain_events.py $<TARGET_FILE:events_run>

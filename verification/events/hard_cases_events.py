@@ -22,7 +22,11 @@ Cases (hard_cases.py's scenes; horizons shortened where the events integrator wo
   E   10^4-particle chain, first 5 us (the exact limit is not evaluated beyond 2000 bodies)
   F   the stability-limit scenes: paper scene (adhesion on) and adhesion off, 15 us; the linear chain
       (plastic_linear piston, 1 kg hammer at 0.1 m/s, no pressure), 50 us
-Usage: hard_cases_events.py path/to/events_run out.md [--quick] [--tol 1e-10]
+With --fast the two runs are the reference and the fast events backend (events_run --fast,
+src/shockchain/fast/events.hpp), both Odeint: the same events are required, and the bound adds one
+local error per event of the fast run (its kink switches are located to sqrt(rel_tol) T, which perturbs
+by about rel_tol, docs/events.md "The fast backend"): 2 k_max L rel_tol (N_ref + N_fast + E_fast) / max|F|.
+Usage: hard_cases_events.py path/to/events_run out.md [--quick] [--tol 1e-10] [--fast]
   --quick: cases A and B only (a few seconds; ctest label verification). Exit 1 if a case fails.
 """
 import csv
@@ -45,6 +49,9 @@ if len(args) < 2:
 events_run, out_md = args[0], args[1]
 quick = "--quick" in args
 tol = args[args.index("--tol") + 1] if "--tol" in args else "1e-10"
+fast = "--fast" in args
+# The two runs compared: (name, events_run backend, with the fast backend's settings).
+RUNS = [("reference", "odeint", False), ("fast", "odeint", True)] if fast else [("Odeint", "odeint", False), ("GSL", "gsl", False)]
 
 # (label, scene, sets, end [s], sample [s])
 CASES = [(f"A pair, adhesion, {v} m/s", PAIR, {"chain.first_velocity_m_per_s": v, "adhesion.enabled": "true"}, "4e-6", "1e-8")
@@ -62,10 +69,10 @@ if not quick:
                 "hammer.velocity_m_per_s": "0.1", "adhesion.enabled": "false"}, "50e-6", "1e-7")]
 
 
-def run(backend, scene, sets, end, sample, work):
-    forces, events = os.path.join(work, f"f_{backend}.csv"), os.path.join(work, f"e_{backend}.csv")
+def run(name, backend, with_fast, scene, sets, end, sample, work):
+    forces, events = os.path.join(work, f"f_{name}.csv"), os.path.join(work, f"e_{name}.csv")
     cmd = [events_run, scene, "--backend", backend, "--tol", tol, "--end", end, "--sample", sample,
-           "--forces", forces, "--events", events]
+           "--forces", forces, "--events", events] + (["--fast"] if with_fast else [])
     for k, v in sets.items():
         cmd += ["--set", f"{k}={v}"]
     p = subprocess.run(cmd, capture_output=True, text=True)
@@ -92,21 +99,22 @@ def fmt(x, spec=".1e"):
 
 lines = [f"Machine: {scrun.machine()}. "
          f"Command: `verification/events/hard_cases_events.py build/verification/events/events_run out.md"
-         f"{' --quick' if quick else ''}`; rel_tolerance {tol}, double.", "",
-         "| case | end | steps Odeint / GSL | events (same?) | force-history difference / max\\|F\\| | bound | "
+         f"{' --quick' if quick else ''}{' --fast' if fast else ''}`; rel_tolerance {tol}, double.", "",
+         f"| case | end | steps {RUNS[0][0]} / {RUNS[1][0]} | events (same?) | force-history difference / max\\|F\\| | bound | "
          "max force, rel. diff. | exact / Gershgorin limit, minima [ns] | largest ratio | verdict |",
          "|---|---|---|---|---|---|---|---|---|---|"]
 ok_all = True
 for label, scene, sets, end, sample in CASES:
     with tempfile.TemporaryDirectory() as work:
-        jo, fo, so = run("odeint", scene, sets, end, sample, work)
-        jg, fg, sg = run("gsl", scene, sets, end, sample, work)
+        jo, fo, so = run(*RUNS[0], scene, sets, end, sample, work)
+        jg, fg, sg = run(*RUNS[1], scene, sets, end, sample, work)
     same_events = so == sg and jo["events_located"] == jg["events_located"]
     same_samples = len(fo) == len(fg) and all(a[0] == b[0] for a, b in zip(fo, fg))
     fmax = max(abs(x) for r in fg for x in r[1:])
     dmax = max(abs(x - y) for a, b in zip(fo, fg) for x, y in zip(a[1:], b[1:])) if same_samples else float("inf")
     kmax = max(jo["k_repulsive_max_N_per_m"], jg["k_repulsive_max_N_per_m"])
-    bound = 2 * kmax * jo["length_scale_m"] * float(tol) * (jo["steps_accepted"] + jg["steps_accepted"]) / fmax
+    n_err = jo["steps_accepted"] + jg["steps_accepted"] + (jg["events_located"] if fast else 0)
+    bound = 2 * kmax * jo["length_scale_m"] * float(tol) * n_err / fmax
     dF = rel(jo["max_contact_force_N"] if isinstance(jo["max_contact_force_N"], float) else float(jo["max_contact_force_N"]),
              float(jg["max_contact_force_N"]))
     ok = same_events and same_samples and dmax / fmax <= bound
@@ -118,7 +126,8 @@ for label, scene, sets, end, sample in CASES:
                  f"{dF:.1e} | {lim} | {fmt(jo['stability_limit_ratio_max'], '.3f')} | {'pass' if ok else 'FAIL'} |")
     print(lines[-1], flush=True)
 lines += ["",
-          "Bound: 2 k_max L rel_tol (N_odeint + N_gsl) / max|F| (k_max the largest repulsive tangent stiffness at the "
+          ("Bound: 2 k_max L rel_tol (N_reference + N_fast + E_fast) / max|F| (E_fast: the fast run's events; k_max"
+           if fast else "Bound: 2 k_max L rel_tol (N_odeint + N_gsl) / max|F| (k_max") + " the largest repulsive tangent stiffness at the "
           "samples, L = V sqrt(m/k)). Pass: the same sample times, the same events and the force histories within the "
           "bound. The max force (over step ends, events and samples) is reported, not checked: it is located only where "
           "it is an unload event (not in the linear chain, whose springs are reversible: there it is the largest "
