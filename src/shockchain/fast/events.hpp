@@ -1,21 +1,22 @@
 #pragma once
 /// \file
 /// The fast backend of the events integrator (`time.integrator = events` with `--backend fast`): the
-/// same hybrid system, stepper and error control as the reference (integrate_events.hpp), with three
+/// same hybrid system, stepper and error control as the reference (integrate_events.hpp), with four
 /// changes that cut the work per regime switch, each held to the reference by tests/fast/:
 /// - the kink switches (unload, replastify) located to \f$\sqrt{\mathrm{rel\_tol}}\,T\f$ in time, where a
 ///   late switch perturbs the trajectory by \f$O(\mathrm{rel\_tol})\f$ (EventsOptions::kink_roots, whose
-///   comment in detail::drive() derives it), instead of \f$10^{-3}\,T\,\mathrm{rel\_tol}\f$: about one fixed
-///   step per switch instead of three;
+///   comment in detail::drive() derives it), instead of \f$10^{-3}\,T\,\mathrm{rel\_tol}\f$: about 1.5 fixed
+///   steps per switch instead of 3;
 /// - the excursion screen at 0.01 of a guard's scale instead of 0.1: the cubic Hermite interpolant of a
-///   step errs by about \f$(\omega\Delta t)^4/384\f$ of the amplitude, \f$4\times10^{-4}\f$ at the
+///   step errs by about \f$(\omega\Delta t)^4/384\f$ of the amplitude, \f$2\times10^{-4}\f$ at the
 ///   \f$\omega\Delta t \le (9!\,\mathrm{rel\_tol})^{1/9} = 0.54\f$ that the error control allows an order-8 step at
-///   rel_tol 1e-8 (and 0.004 at 1e-6), so 0.01 still leaves a factor 2.5-25; docs/events.md reports the
-///   event counts of both margins;
+///   rel_tol 1e-8 (and \f$2\times10^{-3}\f$ at 1e-6), so 0.01 still leaves a factor 5-50; docs/events.md
+///   reports the event counts of both margins;
+/// - the screen's confirmations by single-step probes (EventsOptions::screen_probe);
 /// - in double, the angle of eq. (15) by atan_unit (within 0.91 ulp) instead of the library atan2 (within
-///   1 ulp; 58 % of the reference's right-hand side on the paper scene).
-/// Every switch the reference locates is still located (the tests compare the counts), and the results
-/// agree with the reference within the tolerance of the run, not bit for bit (docs/events.md).
+///   1 ulp; 58 % of the reference's right-hand side on the paper scene), for all unloading contacts at once.
+/// Every switch the reference locates is still located (the tests compare them contact by contact), and
+/// the results agree with the reference within the tolerance of the run, not bit for bit (docs/events.md).
 
 #include "shockchain/events/events_api.hpp"
 #include "shockchain/fast/atan_unit.hpp"
