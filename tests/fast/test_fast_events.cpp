@@ -4,7 +4,8 @@
 /// resolution, screening margin and angle of eq. (15)), so each check is a derived bound:
 /// 1. the right-hand side: the contact forces with the batched atan_unit angles against the reference's
 ///    library atan2, on generated states of every mode, within the bound of two angles each within 1 ulp;
-/// 2. whole runs on the paper scene (adhesion on and off) and on the two-sphere impact: the same events,
+/// 2. whole runs on the paper scene (adhesion on and off, 15 us), on the two-sphere impact and on every
+///    scene of paper_figures/scenes/ (5 us): the same events,
 ///    contact by contact, and force histories, largest force and largest compaction within the error
 ///    bounds of the two runs.
 
@@ -112,9 +113,8 @@ namespace {
 
 /// The paper scene (or the pair) up to \p t_end at \p tol by the reference and by the fast backend, force
 /// histories every 1e-7 s: the same events contact by contact, and the differences within the runs' bounds.
-void fast_against_reference(bool adhesion, double t_end, double tol, bool pair = false)
+void fast_against_reference(const RunSetup<double>& r, double t_end, double tol, bool pair = false)
 {
-    const RunSetup<double> r = test::events::paper_setup(paper_scene, adhesion, pair);
     const auto& md = r.model;
     test::events::ForceHistory fr, ff;
     std::vector<EventRecord<double>> lr, lf;
@@ -141,7 +141,7 @@ void fast_against_reference(bool adhesion, double t_end, double tol, bool pair =
     const double L = std::max(r.v0, r.v_first) * std::sqrt(md.m / md.pp.k);
     const double n_err = double(a.steps_accepted + b.steps_accepted + b.events_located);
     const double bound = 2 * kmax * L * tol * n_err / fmax;
-    CAPTURE(adhesion, pair, a.steps_accepted, b.steps_accepted, a.events_located, a.rhs_evaluations, b.rhs_evaluations,
+    CAPTURE(pair, a.steps_accepted, b.steps_accepted, a.events_located, a.rhs_evaluations, b.rhs_evaluations,
             dmax / fmax, bound);
     REQUIRE(dmax / fmax <= bound);
     // The located observables: the largest compaction (the hammer displacement, whose error is
@@ -157,12 +157,31 @@ void fast_against_reference(bool adhesion, double t_end, double tol, bool pair =
 
 TEST_CASE("fast events backend: the reference's events and force histories on the paper scene, 15 us", "[property]")
 {
-    fast_against_reference(true, 15e-6, 1e-10);
-    fast_against_reference(false, 15e-6, 1e-10);
+    for (const bool adhesion : {true, false}) {
+        INFO("adhesion " << adhesion);
+        fast_against_reference(test::events::paper_setup(paper_scene, adhesion), 15e-6, 1e-10);
+    }
 }
 
 TEST_CASE("fast events backend: the reference's events and force histories on the two-sphere impact", "[property]")
 {
-    fast_against_reference(true, 2e-6, 1e-12, true);
-    fast_against_reference(false, 2e-6, 1e-12, true);
+    for (const bool adhesion : {true, false}) {
+        INFO("adhesion " << adhesion);
+        fast_against_reference(test::events::paper_setup(paper_scene, adhesion, true), 2e-6, 1e-12, true);
+    }
+}
+
+TEST_CASE("fast events backend: the reference's events and force histories on every paper scene, first 5 us",
+          "[property]")
+{
+    // The scenes of the paper's figures (hammer energies, pressures, velocities, equal kinetic energies),
+    // over the loading of the chain, where the switches are densest: 430 to 520 per scene.
+    int scenes = 0;
+    for (const auto& e : std::filesystem::directory_iterator(paths::paper_scenes)) {
+        if (e.path().extension() != ".toml") continue;
+        INFO(e.path().filename().string());
+        fast_against_reference(make_setup<double>(Scene::from_file(e.path().string())), 5e-6, 1e-9);
+        ++scenes;
+    }
+    CHECK(scenes >= 21);
 }
