@@ -44,6 +44,12 @@ add_test(NAME events_hard_cases_fast
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
                  ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases_fast.md --fast)
 set_tests_properties(events_hard_cases_fast PROPERTIES LABELS "verification;slow" TIMEOUT 3600)
+# The fast events backend's force-history errors on the paper scene (docs/events.md "The fast backend",
+# ~30 s); fails if it locates another number of switches than the reference at the same tolerance.
+add_test(NAME events_fast_backend_errors
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/fast_backend_errors.py $<TARGET_FILE:shockchain>
+                 $<TARGET_FILE:events_run> ${CMAKE_CURRENT_BINARY_DIR}/events_fast_backend_errors.md)
+set_tests_properties(events_fast_backend_errors PROPERTIES LABELS "verification;slow" TIMEOUT 900)
 # The events integrator (both backends) against the exact modal solution of the linear chain (~1 s).
 add_test(NAME events_linear_chain_modal
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/linear_chain_events.py $<TARGET_FILE:events_run>

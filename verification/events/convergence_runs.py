@@ -20,12 +20,14 @@ class Runner:
     def __init__(self, shockchain, events_run, tmp, sample):
         self.shockchain, self.events_run, self.tmp, self.sample = shockchain, events_run, tmp, sample
 
-    def events(self, sets, tol, end, precision="double", backend="odeint", sample=None, forces=True):
+    def events(self, sets, tol, end, precision="double", backend="odeint", sample=None, forces=True, fast=False):
         f = os.path.join(self.tmp, f"f_{len(os.listdir(self.tmp))}.csv")
         cmd = [self.events_run, scrun.PAPER_SCENE, "--precision", precision, "--backend", backend, "--tol", tol,
                "--end", end, "--sample", repr(self.sample) if sample is None else sample]
         for s in sets:
             cmd += ["--set", s]
+        if fast:
+            cmd += ["--fast"]
         if forces:
             cmd += ["--forces", f]
         p = subprocess.run(cmd, capture_output=True, text=True, check=True)
