@@ -50,12 +50,12 @@ TEST_CASE("fast events right-hand side: the forces within two ulp of the angle o
         std::mt19937_64 g(2026);
         std::uniform_real_distribution<double> U(0, 1);
         std::vector<ContactMode<double>> modes(std::size_t(md.n) + 1);
-        bool hammer_on = true;
+        bool hydraulic_on = true;
         long long evals = 0;
         events::detail::Scaled<double> ref{}, fast{};
         ref.md = fast.md = &md;
         ref.modes = fast.modes = &modes;
-        ref.hydraulic_on = fast.hydraulic_on = &hammer_on;
+        ref.hydraulic_on = fast.hydraulic_on = &hydraulic_on;
         ref.evals = fast.evals = &evals;
         ref.T = fast.T = std::sqrt(md.m / md.pp.k);
         ref.V = fast.V = 10;
@@ -97,7 +97,7 @@ TEST_CASE("fast events right-hand side: the forces within two ulp of the angle o
                     continue;
                 }
                 ++checked;
-                const double th = unloading::theta(b.x, b.s15), gb = th - b.x * b.s15;
+                const double th = unloading::theta(b.x, b.s15()), gb = th - b.x * b.s15();
                 const double cc = 2 * law.p.p0 * c.a0 * c.a0, Frep = cc * gb;
                 const double bound = cc * (0x1p-51 * th + 0x1p-52 * gb) * (1 + 0x1p-53) + 0x1p-52 * (std::abs(Frep) + std::abs(fr[j]));
                 CAPTURE(adhesion, j, b.s, b.x, fr[j], ff[j], bound);

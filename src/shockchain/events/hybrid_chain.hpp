@@ -80,14 +80,13 @@ template <class S> S plastic_force(const ContactLaw<S>& law, const S& h)
 /// \f$|s|\f$ beyond \f$h_0\f$ (held at 1 for \f$s < -1\f$, never on a trajectory), \f$x = \sqrt{1 - s_{15}^2}\f$.
 template <class S> struct BranchPoint {
     S s;          ///< \f$(h_0 - h)/\delta\f$
-    S s15, x;     ///< the arguments of eq. (15) (when not opened)
+    S x;          ///< \f$a/a_0\f$ at \f$s_{15}\f$ (when not opened)
     bool opened;  ///< \f$s \ge 1\f$: no force
+    /// \f$s_{15}\f$, the second argument of eq. (15).
+    S s15() const { return s < S(0) ? (s < S(-1) ? S(1) : -s) : s; }
     /// Whether eq. (15) takes its angle \f$\arcsin x\f$ here (not opened, and g_bracket()'s closed form).
     bool needs_angle() const { return !opened && unloading::closed_form(x); }
 };
-
-/// \f$s_{15}\f$ of BranchPoint from \f$s < 1\f$.
-template <class S> S branch_s15(const S& s) { return s < S(0) ? (s < S(-1) ? S(1) : -s) : s; }
 
 /// The BranchPoint of mode \p c (frozen \f$(h_0, a_0)\f$) at overlap \p h.
 template <class S> BranchPoint<S> branch_point(const ContactLaw<S>& law, const ContactMode<S>& c, const S& h)
@@ -95,18 +94,7 @@ template <class S> BranchPoint<S> branch_point(const ContactLaw<S>& law, const C
     BranchPoint<S> b{};
     b.s = (c.h0 - h) / branch_delta(law, c);
     b.opened = !(b.s < S(1));
-    if (b.opened) return b;
-    b.s15 = branch_s15(b.s);
-    b.x = unloading::x_of_s(b.s15);
-    return b;
-}
-
-/// The BranchPoint with \f$s\f$ = \p s, \f$x\f$ = \p x and opened = \p opened (as branch_point() gave them).
-template <class S> BranchPoint<S> branch_point_of(const S& s, const S& x, bool opened)
-{
-    BranchPoint<S> b{};
-    b.s = s, b.x = x, b.opened = opened;
-    if (!opened) b.s15 = branch_s15(s);
+    if (!b.opened) b.x = unloading::x_of_s(b.s15());
     return b;
 }
 
@@ -125,10 +113,10 @@ S unloading_force_at(const ContactLaw<S>& law, const ContactMode<S>& c, const Br
     if (b.opened) return S(0);
     const S& p0 = law.p.p0;
     if (!(b.s < S(0))) {
-        return law.p.adhesion ? unloading::force(p0, c.a0, law.A, b.x, b.s15, angle)
-                              : unloading::force_repulsive(p0, c.a0, b.x, b.s15, angle);
+        return law.p.adhesion ? unloading::force(p0, c.a0, law.A, b.x, b.s15(), angle)
+                              : unloading::force_repulsive(p0, c.a0, b.x, b.s15(), angle);
     }
-    S F = S(2) * pi<S>() * p0 * c.a0 * c.a0 - unloading::force_repulsive(p0, c.a0, b.x, b.s15, angle);
+    S F = S(2) * pi<S>() * p0 * c.a0 * c.a0 - unloading::force_repulsive(p0, c.a0, b.x, b.s15(), angle);
     if (law.p.adhesion) F += adhesion::force(law.A, c.a0 * b.x);
     return F;
 }

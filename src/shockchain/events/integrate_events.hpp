@@ -124,8 +124,9 @@ template <class S> struct Scaled {
     const bool* hydraulic_on;
     long long* evals;
     void (*angles)(const S*, const S*, S*, std::size_t) = nullptr;  ///< EventsOptions::angles
-    // forces() with EventsOptions::angles: the BranchPoint of each unloading contact (s, x, opened), the
-    // arguments of the angles (x, s15; (0, 1) where none is needed) and the angles.
+    // forces() with EventsOptions::angles: the BranchPoint of each unloading contact (s, x, opened: kept in
+    // separate arrays, since a struct stored field by field and read back stalls the loop on store
+    // forwarding), the arguments of the angles (x, s15; (0, 1) where none is needed) and the angles.
     mutable std::vector<S> bs, bx, ax, as, ath;
     mutable std::vector<char> bopen;
     S T, V, L;
@@ -169,23 +170,27 @@ template <class S> struct Scaled {
         ath.resize(n + 1);
         for (std::size_t j = 0; j <= n; ++j) {
             ax[j] = S(0), as[j] = S(1);
-            if ((*modes)[j].mode != Mode::unloading || !contact_active(*md, static_cast<int>(j))) continue;
+            if (!is_unloading(j)) continue;
             const BranchPoint<S> b = branch_point(law_of(*md, static_cast<int>(j)), (*modes)[j], h_of(y, j));
-            bs[j] = b.s, bx[j] = b.x, as[j] = b.s15, bopen[j] = b.opened;
-            if (b.needs_angle()) ax[j] = b.x;
-            else as[j] = S(1);
+            bs[j] = b.s, bx[j] = b.x, bopen[j] = b.opened;
+            if (b.needs_angle()) ax[j] = b.x, as[j] = b.s15();
         }
         angles(ax.data(), as.data(), ath.data(), n + 1);
         for (std::size_t j = 0; j <= n; ++j) {
-            if ((*modes)[j].mode != Mode::unloading || !contact_active(*md, static_cast<int>(j))) {
+            if (!is_unloading(j)) {
                 f[j] = force(y, j);
                 continue;
             }
-            const BranchPoint<S> b = branch_point_of(bs[j], bx[j], bopen[j]);
-            // g_bracket() asks for the angle at exactly the arguments given to angles (b.x, b.s15).
+            // g_bracket() asks for the angle at exactly the arguments given to angles (b.x, b.s15()).
             const auto given = [&](const S&, const S&) { return ath[j]; };
+            const BranchPoint<S> b{bs[j], bx[j], bopen[j] != 0};
             f[j] = unloading_force_at(law_of(*md, static_cast<int>(j)), (*modes)[j], b, given);
         }
+    }
+    /// Whether contact \p j is active and unloading (its force is eq. (15)).
+    bool is_unloading(std::size_t j) const
+    {
+        return (*modes)[j].mode == Mode::unloading && contact_active(*md, static_cast<int>(j));
     }
     void rhs(const S* y, S* dy, S* f) const
     {
