@@ -23,6 +23,12 @@ option(SHOCKCHAIN_NATIVE "Compile for this machine's CPU (-march=native; not wit
 # -fopenmp-simd: `omp simd` pragmas only (vector loops whose order does not change the result, see
 # max_of() in src/shockchain/observers.hpp); no OpenMP runtime, no threads.
 add_compile_options(-ffp-contract=off -fno-math-errno -fopenmp-simd)
+# src/shockchain/fast/hertz_step.hpp passes four-double vectors by value between inline functions. Where
+# AVX is off (a portable build), g++ notes once per translation unit, at an outer caller, that this
+# changes the ABI of such a call; no such function crosses a translation unit, so the note does not apply.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-psabi)
+endif()
 set(_shockchain_isa_flags "")
 if(SHOCKCHAIN_NATIVE AND NOT SHOCKCHAIN_SANITIZE AND NOT SHOCKCHAIN_FUZZ)
   add_compile_options(-march=native)

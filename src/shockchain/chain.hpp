@@ -16,6 +16,8 @@
 #include "shockchain/scalar.hpp"
 #include "shockchain/timestep_eq19.hpp"
 
+#include <boost/align/aligned_allocator.hpp>
+
 #include <cstdint>
 #include <vector>
 
@@ -41,13 +43,17 @@ template <class S> struct ChainModel {
     S dt;                       ///< time step [s]
 };
 
+/// An array of the state, one value per particle or per contact, starting at a 64-byte boundary (a cache
+/// line): the fast backend's vector loads then split no cache line at the start of an array.
+template <class S> using Column = std::vector<S, boost::alignment::aligned_allocator<S, 64>>;
+
 /// State of a chain at a full time step.
 template <class S> struct ChainState {
-    std::vector<S> u, v, F;                 ///< particle displacement [m], velocity [m/s], net force [N]
+    Column<S> u, v, F;                      ///< particle displacement [m], velocity [m/s], net force [N]
     S uH = S(0), vH = S(0), FH = S(0);      ///< hammer displacement, velocity, net force
     std::vector<ContactHistory<S>> hist;    ///< per contact, 0..N
-    std::vector<S> f;                       ///< contact force [N], 0..N
-    std::vector<S> k_rep;                   ///< repulsive contact stiffness [N/m] (stability monitor), 0..N
+    Column<S> f;                            ///< contact force [N], 0..N
+    Column<S> k_rep;                        ///< repulsive contact stiffness [N/m] (stability monitor), 0..N
     bool hydraulic_on = true;               ///< the hydraulic force acts on the hammer
     long long step = 0;
 };
@@ -87,17 +93,24 @@ struct ReferenceBackend {
     template <class S> static void sync_histories(const ChainModel<S>&, ChainState<S>&) {}
 };
 
-/// Contact forces at the current displacements, then the net forces of the particles and the hammer
-/// (hydraulic force minus the tool contact). With \p Monitor, also the repulsive stiffness of every contact.
+/// Contact forces at the current displacements and the net force of the hammer (hydraulic force minus
+/// the tool contact). With \p Monitor, also the repulsive stiffness of every contact.
 template <bool Monitor, class Backend = ReferenceBackend, class S>
-void compute_forces(const ChainModel<S>& md, ChainState<S>& st)
+void contact_forces(const ChainModel<S>& md, ChainState<S>& st)
 {
     const std::size_t n = static_cast<std::size_t>(md.n);
     Backend::template particle_contact_forces<Monitor>(md, st);
     st.f[0] = md.hammer ? update<Monitor>(md.tool, st.hist[0], st.uH - st.u[0], &st.k_rep[0]) : S(0);
     st.f[n] = md.wall ? update<Monitor>(md.wall_law, st.hist[n], st.u[n - 1], &st.k_rep[n]) : S(0);
     st.FH = (st.hydraulic_on ? md.P : S(0)) - st.f[0];
-    for (std::size_t i = 0; i < n; ++i) st.F[i] = st.f[i] - st.f[i + 1];
+}
+
+/// contact_forces(), then the net forces of the particles.
+template <bool Monitor, class Backend = ReferenceBackend, class S>
+void compute_forces(const ChainModel<S>& md, ChainState<S>& st)
+{
+    contact_forces<Monitor, Backend>(md, st);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(md.n); ++i) st.F[i] = st.f[i] - st.f[i + 1];
 }
 
 /// Initial state: every body at rest at zero displacement with the given velocities, forces evaluated.

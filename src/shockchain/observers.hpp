@@ -12,6 +12,7 @@
 #include "shockchain/stability_exact.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -44,7 +45,7 @@ template <MaxOp Op, class S> S max_of(const S* x, const S* y, std::size_t n)
 
 /// Whether every element of \p x is finite. For double: \f$\sum_i 0 \cdot x_i\f$ is \f$\pm 0\f$ when every
 /// \f$x_i\f$ is finite and NaN otherwise (\f$0 \cdot \infty\f$ is NaN), in any order of the sum (`omp simd`).
-template <class S> bool all_finite(const std::vector<S>& x)
+template <class S, class Alloc> bool all_finite(const std::vector<S, Alloc>& x)
 {
     if constexpr (std::is_floating_point_v<S>) {
         S z = S(0);
@@ -140,17 +141,8 @@ public:
     /// After a step, from its StepScan \p sc: finite state, then the stability bound.
     void step(const ChainState<S>& st, double t, const StepScan<S>& sc)
     {
-        const ChainModel<S>& md = r_.model;
-        const std::size_t n = static_cast<std::size_t>(md.n);
-        if (!sc.finite) {
-            std::size_t bad = 0;
-            while (bad < n && is_finite(st.F[bad])) ++bad;
-            throw NumericalError("non-finite state at step " + std::to_string(st.step) + ", t = " + fmt(t, 6) +
-                                 " s: particle " + std::to_string(bad + 1) + " net force " +
-                                 (bad < n ? fmt(st.F[bad], 6) : std::string("finite")) + ", hammer v = " +
-                                 fmt(st.vH, 6));
-        }
-        stability(st, t, sc.k_pair_max);
+        finite(st, t, sc);
+        stability(st, t, sc.k_pair_max, lambda(st, sc.k_pair_max));
     }
 
     /// At a frame: the contact radius of every contact against limits.max_radius_ratio; and, when the
@@ -199,30 +191,57 @@ public:
         out.radius_warning = max_radius_ratio_ > r_.radius_warn;
     }
 
-private:
-    /// Gershgorin bound per body (timestep_eq19.hpp): \f$\lambda_i = 2 (k_i + k_{i+1}) / m\f$.
-    /// \p kmax: StepScan::k_pair_max.
-    void stability(const ChainState<S>& st, double t, const S& kmax)
+protected:
+    /// Gershgorin bound of the chain (timestep_eq19.hpp): the largest \f$\lambda_i = 2 (k_i + k_{i+1}) / m\f$
+    /// over the particles and, with a hammer, \f$2 k_0 / M\f$. \p kmax: StepScan::k_pair_max.
+    S lambda(const ChainState<S>& st, const S& kmax) const
+    {
+        const ChainModel<S>& md = r_.model;
+        S lam = gershgorin_lambda(kmax, md.m);
+        if (md.hammer) lam = std::max(lam, gershgorin_lambda(st.k_rep[0], md.M));
+        return lam;
+    }
+
+    /// The ratio of the critical step \f$2/\sqrt\lambda\f$ to the step (infinite for \f$\lambda = 0\f$).
+    double margin_of(const S& lam) const
+    {
+        if (lam == S(0)) return INFINITY;
+        return to_double(S(2) / sqrt_rn(lam) / r_.model.dt);
+    }
+
+    /// The stability bound at a step with Gershgorin bound \p lam: records the margin, and throws when it
+    /// is below 1. \p kmax: StepScan::k_pair_max.
+    void stability(const ChainState<S>& st, double t, const S& kmax, const S& lam)
     {
         const ChainModel<S>& md = r_.model;
         const S* k = st.k_rep.data();
-        S lam = gershgorin_lambda(kmax, md.m);
-        if (md.hammer) lam = std::max(lam, gershgorin_lambda(st.k_rep[0], md.M));
-        step_margin_ = INFINITY;
-        if (lam == S(0)) return;
-        const S dt_crit = S(2) / sqrt_rn(lam);
-        const double margin = to_double(dt_crit / md.dt);
+        const double margin = margin_of(lam);
         step_margin_ = margin;
+        if (lam == S(0)) return;
         margin_min_ = std::min(margin_min_, margin);
         if (margin >= 1.0) return;
+        const S dt_crit = S(2) / sqrt_rn(lam);
+        const std::size_t n = static_cast<std::size_t>(md.n);
         std::size_t at = 0;  // the first particle whose springs give kmax
-        while (!(k[at] + k[at + 1] == kmax)) ++at;
+        while (at + 1 < n && !(k[at] + k[at + 1] == kmax)) ++at;
         const std::size_t j = st.k_rep[at] >= st.k_rep[at + 1] ? at : at + 1;
         throw NumericalError("stability limit exceeded at step " + std::to_string(st.step) + ", t = " + fmt(t, 6) +
                              " s: contact " + std::to_string(j) + " (" + std::string(regime_name(st.hist[j].regime)) +
                              ") stiffness " + fmt(st.k_rep[j], 6) + " N/m; particle " + std::to_string(at + 1) +
                              " limit dt_crit = " + fmt(dt_crit, 6) + " s < dt = " + fmt(md.dt, 6) + " s (margin " +
                              fmt(margin, 4) + "); lower time.f_t or time.dt_s");
+    }
+
+    /// The finiteness test of step(): throws naming the first non-finite net force.
+    void finite(const ChainState<S>& st, double t, const StepScan<S>& sc) const
+    {
+        if (sc.finite) return;
+        const std::size_t n = static_cast<std::size_t>(r_.model.n);
+        std::size_t bad = 0;
+        while (bad < n && is_finite(st.F[bad])) ++bad;
+        throw NumericalError("non-finite state at step " + std::to_string(st.step) + ", t = " + fmt(t, 6) +
+                             " s: particle " + std::to_string(bad + 1) + " net force " +
+                             (bad < n ? fmt(st.F[bad], 6) : std::string("finite")) + ", hammer v = " + fmt(st.vH, 6));
     }
 
     const RunSetup<S>& r_;
@@ -249,20 +268,30 @@ public:
         e_scale_ = std::max(1e-300, to_double(ke0_));
     }
 
-    /// The trapezoid work of one half of the step. The sum over the particles is taken in four
-    /// interleaved partial sums (i mod 4), added pairwise: a fixed order, the same on every machine, with
-    /// four independent chains of additions instead of one.
-    void probe(const ChainState<S>& s)
+    /// The trapezoid work of one half of the step: add_half_step() of work_partial_sums().
+    void probe(const ChainState<S>& s) { add_half_step(work_partial_sums(s), s); }
+
+    /// The four partial sums of \f$\sum_i F_i v_i\f$ over the particles that probe() adds: sum \p l takes
+    /// the particles \f$i \equiv l \pmod 4\f$ in increasing \f$i\f$. A fixed order, the same on every
+    /// machine, with four independent chains of additions instead of one.
+    std::array<S, 4> work_partial_sums(const ChainState<S>& s) const
     {
-        using std::abs;
         const std::size_t n = static_cast<std::size_t>(md_.n);
         const S* F = s.F.data();
         const S* v = s.v.data();
-        S p[4] = {S(0), S(0), S(0), S(0)};
+        std::array<S, 4> p = {S(0), S(0), S(0), S(0)};
         std::size_t i = 0;
         for (; i + 4 <= n; i += 4)
             for (std::size_t l = 0; l < 4; ++l) p[l] += F[i + l] * v[i + l];
         for (std::size_t l = 0; i < n; ++i, ++l) p[l] += F[i] * v[i];
+        return p;
+    }
+
+    /// Adds to the run's total the trapezoid work \f$\sum_b F_b v_b \Delta t/2\f$ of one half of the step,
+    /// from the particles' partial sums \p p (work_partial_sums(), added pairwise) and the hammer's term.
+    void add_half_step(const std::array<S, 4>& p, const ChainState<S>& s)
+    {
+        using std::abs;
         S acc = (p[0] + p[1]) + (p[2] + p[3]);
         if (md_.hammer) acc += s.FH * s.vH;
         acc *= md_.dt / S(2);

@@ -5,6 +5,8 @@
 /// I/O: frames go to a callback. `shockchain run` and `shockchain bench` both call simulate().
 
 #include "shockchain/fast/chain_kernel.hpp"
+#include "shockchain/fast/guards.hpp"
+#include "shockchain/fast/hertz_step.hpp"
 #include "shockchain/fast/scan.hpp"
 #include "shockchain/observers.hpp"
 #include "shockchain/scene_setup.hpp"
@@ -12,6 +14,7 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <type_traits>
 #include <string>
 
 namespace shockchain {
@@ -31,15 +34,24 @@ inline BackendKind parse_backend(const std::string& s)
 /// the model, the state, the energy ledger, the front (0-based particle) and the smallest stability margin so far.
 template <class S> using FrameSink = std::function<void(const ChainModel<S>&, const ChainState<S>&, const Ledger<S>&, int front, double margin)>;
 
+/// The numerical guards of backend \p Backend: the fast backend evaluates the same margins only where
+/// they can change a result (fast/guards.hpp).
+template <class Backend, class S>
+using GuardsOf = std::conditional_t<std::is_same_v<Backend, fast::Backend>, fast::Guards<S>, NumericalGuards<S>>;
+
 /// Called now and then with the fraction done.
 using Progress = std::function<void(double)>;
 
 /// One step of backend \p Backend: verlet_step() with \p audit's probe inside it (EnergyAudit::probe()),
-/// then the StepScan \p sc of the new state (the fast backend's in one pass, fast/scan.hpp). Returns
+/// then the StepScan \p sc of the new state (the fast backend's in one pass, fast/scan.hpp; for a Hertz
+/// chain in double the fast backend's whole step, fast::hertz_step(), with its memory \p ws). Returns
 /// whether the hydraulic force was removed in this step.
 template <class Backend, class S>
-bool step_and_scan(const ChainModel<S>& md, ChainState<S>& st, EnergyAudit<S>& audit, StepScan<S>& sc)
+bool step_and_scan(const ChainModel<S>& md, ChainState<S>& st, EnergyAudit<S>& audit, StepScan<S>& sc,
+                   fast::Workspace& ws)
 {
+    if constexpr (std::is_same_v<Backend, fast::Backend> && std::is_same_v<S, double>)
+        if (fast::hertz_loop(md)) return fast::hertz_step(md, st, audit, sc, ws);
     const bool switched = verlet_step<true, Backend>(md, st, [&](const ChainState<S>& s) { audit.probe(s); });
     if constexpr (std::is_same_v<Backend, fast::Backend> && std::is_floating_point_v<S>) sc = fast::scan_step(md, st);
     else sc = scan_step(md, st);
@@ -53,8 +65,9 @@ void integrate_steps(const ChainModel<S>& md, ChainState<S>& st, long long steps
                      Observe&& observe)
 {
     StepScan<S> sc;
+    fast::Workspace ws;
     for (long long k = 0; k < steps; ++k) {
-        const bool switched = step_and_scan<Backend>(md, st, audit, sc);
+        const bool switched = step_and_scan<Backend>(md, st, audit, sc, ws);
         observe(st, switched, sc);
     }
 }
@@ -95,7 +108,7 @@ RunSummary simulate(const RunSetup<S>& r, const FrameSink<S>& sink, const std::a
     RunSummary out = summary_of_setup(r);
     out.backend = Backend::name;
     ChainState<S> st = initial_state<Backend>(md, r.v0, r.v_first);
-    NumericalGuards<S> guards(r);
+    GuardsOf<Backend, S> guards(r);
     EnergyAudit<S> energy(md, st);
     ShockDiagnostics<S> shock(r, st, energy.hammer_ke0());
     Extremes<S> extremes;

@@ -43,7 +43,7 @@ inline Eigen::VectorXd chain_eigenvalues(const std::vector<double>& masses, cons
 /// Largest eigenvalue of the chain \p md linearised with contact stiffnesses \p k_contact (0..N, e.g.
 /// ChainState::k_rep, or events::mode_stiffness_repulsive() per contact) [1/s^2]. The hammer, when
 /// present, is body 0 (mass M, free on its far side); the wall is a fixed support.
-template <class S> double chain_lambda_max(const ChainModel<S>& md, const std::vector<S>& k_contact)
+template <class S, class Alloc> double chain_lambda_max(const ChainModel<S>& md, const std::vector<S, Alloc>& k_contact)
 {
     const std::size_t n = static_cast<std::size_t>(md.n);
     if (k_contact.size() != n + 1) throw std::invalid_argument("chain_lambda_max: need one stiffness per contact 0..N");
@@ -64,7 +64,7 @@ template <class S> double chain_lambda_max(const ChainModel<S>& md, const std::v
 
 /// Exact critical step \f$2/\sqrt{\lambda_{max}}\f$ of the central-difference scheme for the linearised
 /// chain [s]; infinity when no contact is loaded.
-template <class S> double critical_step_exact(const ChainModel<S>& md, const std::vector<S>& k_contact)
+template <class S, class Alloc> double critical_step_exact(const ChainModel<S>& md, const std::vector<S, Alloc>& k_contact)
 {
     const double lam = chain_lambda_max(md, k_contact);
     return lam > 0 ? 2.0 / std::sqrt(lam) : INFINITY;
@@ -72,7 +72,7 @@ template <class S> double critical_step_exact(const ChainModel<S>& md, const std
 
 /// The Gershgorin bound of simulate.hpp's monitor for the same stiffnesses (timestep_eq19.hpp):
 /// \f$2/\sqrt{\max_i \lambda_i}\f$, \f$\lambda_i = 2(k_i + k_{i+1})/m\f$ and \f$2k_0/M\f$ for the hammer [s].
-template <class S> double critical_step_gershgorin(const ChainModel<S>& md, const std::vector<S>& k_contact)
+template <class S, class Alloc> double critical_step_gershgorin(const ChainModel<S>& md, const std::vector<S, Alloc>& k_contact)
 {
     const std::size_t n = static_cast<std::size_t>(md.n);
     double lam = 0;

@@ -2,8 +2,10 @@
 # tests/CMakeLists.txt.
 #
 # - test_fast_backend: fast::Backend against ReferenceBackend, bit for bit (the same arithmetic): the
-#   particle-contact loop on generated states, and whole runs (summary and every frame) on every scene of
-#   paper_figures/scenes/ and on the Hertz chain of the LAMMPS cross-code check.
+#   particle-contact loop on generated states; fast::hertz_step() (the whole step of a Hertz chain in
+#   double, with its exact stiffness maximum and the fast guards) from generated states, for chains of
+#   2 to 100 particles; and whole runs (summary and every frame) on every scene of paper_figures/scenes/,
+#   on the Hertz chain of the LAMMPS cross-code check and on Hertz chains of 2 to 13 particles.
 # - test_fast_events: the fast events backend (src/shockchain/fast/events.hpp) against the reference
 #   events integrator, within derived bounds (the right-hand side; whole runs: the same events).
 # - test_atan_unit: src/shockchain/fast/atan_unit.hpp within its derived 0.91 ulp, and its coefficients

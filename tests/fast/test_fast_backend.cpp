@@ -6,10 +6,17 @@
 /// update() sets them), and every other law takes the reference loop itself. So the claim is exact
 /// equality of the bit patterns, with no tolerance, of:
 /// 1. particle_contact_forces<Monitor>() on generated states, for every scalar type: the forces, the
-///    stiffnesses (with Monitor; without it neither backend writes them) and, after sync_histories(), every
-///    field of every history; the fast Hertz loop leaves the histories alone until sync_histories();
-/// 2. whole runs, simulate() with `--backend fast` against `--backend reference`, on every scene of
-///    paper_figures/scenes/ and on the Hertz chain of the LAMMPS cross-code check: every RunSummary field
+///    stiffnesses (with Monitor; without it the reference does not write them, and sync_histories() of
+///    the Hertz loop does) and, after sync_histories(), every field of every history; the fast Hertz loop
+///    leaves the histories alone until sync_histories();
+/// 2. fast::hertz_step(), the fast backend's whole step of a Hertz chain in double, against the
+///    reference's step: three steps from generated states (StepKind: overlaps of every kind, one pulse,
+///    ties that make every stiffness pair be evaluated, overlaps too small for the pairs' bound,
+///    non-finite states, overflowing products), on chains of 2 to 100 particles with free ends and with a
+///    hammer and a wall: every state array, the StepScan and the energy identity;
+/// 3. whole runs, simulate() with `--backend fast` against `--backend reference`, on every scene of
+///    paper_figures/scenes/, on the Hertz chain of the LAMMPS cross-code check and on Hertz chains of 2 to
+///    13 particles: every RunSummary field
 ///    but the timings and the backend's name, and every frame the FrameSink sees (displacements,
 ///    velocities, net and contact forces, every history field, the energy ledger, the front, the margin).
 ///
@@ -93,10 +100,21 @@ public:
         num(where + "a0", j, got.a0, want.a0);
         num(where + "h_prev", j, got.h_prev, want.h_prev);
     }
-    template <class S> void vec(const std::string& what, const std::vector<S>& got, const std::vector<S>& want)
+    template <class S, class A> void vec(const std::string& what, const std::vector<S, A>& got, const std::vector<S, A>& want)
     {
         val(what + " size", 0, static_cast<long long>(got.size()), static_cast<long long>(want.size()));
         for (std::size_t i = 0; i < std::min(got.size(), want.size()); ++i) num(what, i, got[i], want[i]);
+    }
+    /// The same bit patterns (NaNs included) for doubles.
+    template <class A> void bits(const std::string& what, const std::vector<double, A>& got, const std::vector<double, A>& want)
+    {
+        val(what + " size", 0, static_cast<long long>(got.size()), static_cast<long long>(want.size()));
+        for (std::size_t i = 0; i < std::min(got.size(), want.size()); ++i)
+            if (!same_bits(got[i], want[i])) note(what, i, text(got[i]), text(want[i]));
+    }
+    void bits(const std::string& what, double got, double want, std::size_t j = 0)
+    {
+        if (!same_bits(got, want)) note(what, j, text(got), text(want));
     }
     /// Empty when all agree.
     std::string report() const
@@ -291,7 +309,7 @@ template <bool Monitor, class S> std::string fast_against_reference(const ChainM
         for (std::size_t j = 0; j < fst.hist.size(); ++j) d.hist("history before sync_histories(): ", j, fst.hist[j], st0.hist[j]);
     fast::Backend::sync_histories(md, fst);
     d.vec("f", fst.f, ref.f);
-    d.vec("k_rep", fst.k_rep, ref.k_rep);
+    if (Monitor || !hertz_loop) d.vec("k_rep", fst.k_rep, ref.k_rep);  // sync_histories() writes the Hertz loop's
     d.vec("u", fst.u, st0.u);
     d.vec("u (reference)", ref.u, st0.u);
     for (std::size_t j = 0; j < fst.hist.size(); ++j) d.hist("history: ", j, fst.hist[j], ref.hist[j]);
@@ -638,4 +656,165 @@ TEST_CASE("fast and reference backends: the same guard error, at the same step, 
     INFO(ref2);
     CHECK(!ref2.empty());
     CHECK(run_error(BackendKind::fast, sc) == ref2);
+}
+
+// ---------------------------------------------------------------------------------------------------
+// fast::hertz_step(): the whole step of a Hertz chain in double.
+
+namespace {
+
+/// The setup of the LAMMPS Hertz chain with \p n particles; with \p ends, a hammer (under a hydraulic
+/// force) and a wall, whose contacts take update().
+RunSetup<double> hertz_setup(int n, bool ends)
+{
+    Scene sc = Scene::from_file(paths::hertz_chain);
+    sc.set("chain.count=" + std::to_string(n));
+    if (ends) {
+        sc.set("hammer.enabled=true");
+        sc.set("wall.enabled=true");
+        sc.set("hammer.energy_J_per_g=1");
+    }
+    return make_setup<double>(sc);
+}
+
+/// The kinds of state of the one-step test, by what they make fast::largest_stiffness_pair() do.
+enum class StepKind {
+    mixed,  ///< every kind of overlap of hertz_state(): the pairs of the largest lanes only
+    pulse,  ///< one smooth compression pulse: one pair at the threshold, the others far below
+    ties,   ///< every overlap the same: two pairs of a lane at the threshold, every pair evaluated
+    tiny,   ///< every overlap below 1e-200 m: the largest pair sum below 1e-80, every pair evaluated
+    non_finite,  ///< a non-finite velocity or old net force
+    overflow,    ///< finite net forces whose products with the velocities overflow
+    count
+};
+
+/// A state of the chain \p md of kind \p kind: initial_state()'s, with displacements, velocities, net forces
+/// and histories set.
+ChainState<double> step_state(const RunSetup<double>& r, StepKind kind, std::uint64_t seed)
+{
+    const ChainModel<double>& md = r.model;
+    std::mt19937_64 g(seed);
+    const std::size_t N = static_cast<std::size_t>(md.n);
+    ChainState<double> st = initial_state<ReferenceBackend>(md, r.v0, r.v_first);
+    const ChainState<double> h = hertz_state(md.pp, md.n, seed);
+    const double hy = md.pp.h_y;
+    for (std::size_t i = 0; i < N; ++i) {
+        switch (kind) {
+        case StepKind::mixed:
+        case StepKind::non_finite:
+        case StepKind::overflow: st.u[i] = h.u[i]; break;
+        case StepKind::pulse: {
+            const double x = (static_cast<double>(i) - 0.4 * static_cast<double>(N)) / 2.0;
+            st.u[i] = -hy * 3.0 * std::tanh(x);  // overlaps peaked near particle 0.4 N
+            break;
+        }
+        case StepKind::ties: st.u[i] = -0x1p-20 * static_cast<double>(i); break;  // h = 2^-20 m exactly
+        case StepKind::tiny: st.u[i] = -1e-201 * static_cast<double>(i % 7); break;
+        case StepKind::count: break;
+        }
+        st.v[i] = uniform(g, -10, 10);
+        st.F[i] = uniform(g, -1e3, 1e3);
+        st.hist[i + 1] = i + 1 < N ? h.hist[i + 1] : st.hist[i + 1];
+    }
+    // Drifts small beside the overlaps of the kind (v dt and F dt^2 / 2m, of order 1e-15 m, or 1e-215 m).
+    const double scale = kind == StepKind::tiny ? 1e-200 : 1.0;
+    for (auto& v : st.v) v *= 1e-6 * scale;
+    for (auto& F : st.F) F *= 1e-3 * scale;
+    if (kind == StepKind::non_finite) {
+        const std::size_t i = g() % N;
+        (g() % 2 ? st.v[i] : st.F[i]) = g() % 2 ? NAN : -INFINITY;
+    }
+    if (kind == StepKind::overflow)
+        for (auto& v : st.v) v = std::copysign(1e300, v);
+    return st;
+}
+
+/// Three steps of step_and_scan() with the fast backend (fast::hertz_step()) and with the reference from
+/// \p st0: the differences of the states (the stiffnesses after sync_histories()), StepScans and energy
+/// audits ("" if none). The other scan fields are compared only while the state is finite.
+std::string hertz_step_diff(const RunSetup<double>& r, const ChainState<double>& st0)
+{
+    const ChainModel<double>& md = r.model;
+    ChainState<double> fst = st0, ref = st0;
+    EnergyAudit<double> audit_f(md, st0), audit_r(md, st0);
+    fast::Workspace ws_f, ws_r;
+    Diff d;
+    for (int step = 0; step < 3; ++step) {
+        StepScan<double> sf, sr;
+        const bool switched_f = step_and_scan<fast::Backend>(md, fst, audit_f, sf, ws_f);
+        const bool switched_r = step_and_scan<ReferenceBackend>(md, ref, audit_r, sr, ws_r);
+        fast::Backend::sync_histories(md, fst);
+        const std::string at = "step " + std::to_string(step) + " ";
+        d.val(at + "hydraulic switch-off", 0, switched_f, switched_r);
+        d.val(at + "scan finite", 0, sf.finite, sr.finite);
+        if (!sr.finite) break;
+        d.num(at + "scan k_pair_max", 0, sf.k_pair_max, sr.k_pair_max);
+        d.num(at + "scan f_max", 0, sf.f_max, sr.f_max);
+        d.val(at + "scan front", 0, static_cast<long long>(sf.front), static_cast<long long>(sr.front));
+        // Bit patterns: a NaN velocity or old force leaves NaN displacements with finite new forces.
+        d.bits(at + "u", fst.u, ref.u);
+        d.bits(at + "v", fst.v, ref.v);
+        d.bits(at + "F", fst.F, ref.F);
+        d.bits(at + "f", fst.f, ref.f);
+        d.bits(at + "k_rep", fst.k_rep, ref.k_rep);
+        d.bits(at + "uH", fst.uH, ref.uH);
+        d.bits(at + "vH", fst.vH, ref.vH);
+        d.bits(at + "FH", fst.FH, ref.FH);
+        for (std::size_t j = 0; j < fst.hist.size(); ++j) {
+            const ContactHistory<double>&a = fst.hist[j], &b = ref.hist[j];
+            d.val(at + "history regime", j, int(a.regime), int(b.regime));
+            d.val(at + "history yielded", j, a.yielded, b.yielded);
+            d.val(at + "history opened", j, a.opened, b.opened);
+            d.bits(at + "history h0", a.h0, b.h0, j);
+            d.bits(at + "history a0", a.a0, b.a0, j);
+            d.bits(at + "history h_prev", a.h_prev, b.h_prev, j);
+        }
+        RunSummary of, orf;
+        audit_f.finish(fst, of);
+        audit_r.finish(ref, orf);
+        d.bits(at + "energy identity", of.verlet_identity_rel, orf.verlet_identity_rel);
+    }
+    return d.report();
+}
+
+} // namespace
+
+TEST_CASE("fast::hertz_step: from generated states, the reference's states, scans and energy identity bit for bit",
+          "[property]")
+{
+    // Chains of every length modulo 4 (the blocks of four and the particles past them), shorter than a
+    // block, and of 100; free ends, and a hammer and a wall; every kind of state of StepKind.
+    int cases = 0;
+    for (const int n : {2, 3, 4, 5, 6, 7, 8, 9, 12, 13, 31, 100})
+        for (const bool ends : {false, true}) {
+            const RunSetup<double> r = hertz_setup(n, ends);
+            REQUIRE(fast::hertz_loop(r.model));
+            for (int kind = 0; kind < static_cast<int>(StepKind::count); ++kind)
+                for (const std::uint64_t seed : {7u, 8u}) {
+                    INFO("n " << n << (ends ? ", hammer and wall" : ", free ends") << ", kind " << kind << ", seed "
+                              << seed);
+                    CHECK(hertz_step_diff(r, step_state(r, static_cast<StepKind>(kind), seed)) == "");
+                    ++cases;
+                }
+        }
+    CHECK(cases == 12 * 2 * static_cast<int>(StepKind::count) * 2);
+}
+
+TEST_CASE("fast and reference backends: the same summary and frames on Hertz chains of every length modulo 4",
+          "[property]")
+{
+    // fast::hertz_step() takes the particles in blocks of four and one by one past them: whole runs of
+    // 1000 steps on chains of 2 to 13 particles, with free ends and with a hammer and a wall.
+    for (const int n : {2, 3, 5, 6, 7, 9, 10, 11, 13})
+        for (const bool ends : {false, true}) {
+            INFO("n " << n << (ends ? ", hammer and wall" : ", free ends"));
+            Scene sc = capped(Scene::from_file(paths::hertz_chain), 2.3e-6);
+            sc.set("chain.count=" + std::to_string(n));
+            if (ends) {
+                sc.set("hammer.enabled=true");
+                sc.set("wall.enabled=true");
+                sc.set("hammer.energy_J_per_g=1");
+            }
+            same_run<double>(sc);
+        }
 }

@@ -50,13 +50,13 @@ RunSummary simulate_events(BackendKind backend, const RunSetup<S>& r, const Fram
     const auto observe = [&](const S& t, const EventsState<S>& s) {
         for (; logged < log.size(); ++logged)
             if (log[logged].contact < 0) uH_stop = log[logged].h;
-        st.u = s.u;
-        st.v = s.v;
+        st.u.assign(s.u.begin(), s.u.end());
+        st.v.assign(s.v.begin(), s.v.end());
         st.uH = s.uH;
         st.vH = s.vH;
-        st.F = s.F;
+        st.F.assign(s.F.begin(), s.F.end());
         st.FH = s.FH;
-        st.f = s.f;
+        st.f.assign(s.f.begin(), s.f.end());
         st.hydraulic_on = s.hydraulic_on;
         for (int j = 0; j <= md.n; ++j) {
             if (!contact_active(md, j)) continue;

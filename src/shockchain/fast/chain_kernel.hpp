@@ -43,14 +43,17 @@ struct Backend {
         }
     }
 
-    /// The histories of the contacts the Hertz loop skipped, as update() would have left them.
+    /// The histories of the contacts the Hertz loop skipped, as update() would have left them, and their
+    /// stiffnesses, which fast::hertz_step() leaves to this function.
     template <class S> static void sync_histories(const ChainModel<S>& md, ChainState<S>& st)
     {
         if (!hertz_loop(md)) return;
+        const S two_E = S(2) * md.pp.p.E_star, R0 = md.pp.p.R0;
         for (std::size_t j = 1; j < static_cast<std::size_t>(md.n); ++j) {
             const S h = st.u[j - 1] - st.u[j];
             st.hist[j].regime = h > S(0) ? Regime::elastic : Regime::separated;
             st.hist[j].h_prev = h;
+            st.k_rep[j] = two_E * sqrt_rn(R0 * (h > S(0) ? h : S(0)));
         }
     }
 };
