@@ -23,27 +23,23 @@ add_test(NAME events_horizon_250us_study
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/horizon_250us.py $<TARGET_FILE:shockchain>
                  $<TARGET_FILE:events_run> ${CMAKE_CURRENT_BINARY_DIR}/events_horizon_250us.md)
 set_tests_properties(events_horizon_250us_study PROPERTIES LABELS "verification;slow" TIMEOUT 1800)
-# The hard cases (verification/hard_cases/) on both integrators: Odeint and GSL agree within their error
-# bound, same events; the exact and the local stability limits along the trajectory (docs/events.md).
-# Quick: the pairs (cases A and B, ~1 s); full: every case (~5 min), label slow.
-add_test(NAME events_hard_cases_pairs
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
-                 ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases_pairs.md --quick)
-set_tests_properties(events_hard_cases_pairs PROPERTIES LABELS "verification" TIMEOUT 120)
-add_test(NAME events_hard_cases_crosscheck
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
-                 ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases.md)
-set_tests_properties(events_hard_cases_crosscheck PROPERTIES LABELS "verification;slow" TIMEOUT 3600)
-# The same cases, the reference events integrator against the fast events backend (--fast): the same
-# events, force histories within the bound (docs/events.md "The fast backend"). Quick: the pairs; full: every case (label slow).
-add_test(NAME events_hard_cases_fast_pairs
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
-                 ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases_fast_pairs.md --quick --fast)
-set_tests_properties(events_hard_cases_fast_pairs PROPERTIES LABELS "verification" TIMEOUT 120)
-add_test(NAME events_hard_cases_fast
-         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
-                 ${CMAKE_CURRENT_BINARY_DIR}/events_hard_cases_fast.md --fast)
-set_tests_properties(events_hard_cases_fast PROPERTIES LABELS "verification;slow" TIMEOUT 3600)
+# The hard cases (verification/hard_cases/) through hard_cases_events.py, writing NAME.md:
+# - events_hard_cases_pairs / _crosscheck: Odeint and GSL agree within their error bound, same events;
+#   the exact and the local stability limits along the trajectory (docs/events.md);
+# - events_hard_cases_fast_pairs / _fast (--fast): the reference events integrator against the fast
+#   events backend, the same events and force histories within the bound (docs/events.md "The fast
+#   backend").
+# The pairs (cases A and B, ~1 s, --quick) are quick; every case (~5 min) has the label slow.
+function(events_hard_cases name labels timeout)
+  add_test(NAME ${name}
+           COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/hard_cases_events.py $<TARGET_FILE:events_run>
+                   ${CMAKE_CURRENT_BINARY_DIR}/${name}.md ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}" TIMEOUT ${timeout})
+endfunction()
+events_hard_cases(events_hard_cases_pairs "verification" 120 --quick)
+events_hard_cases(events_hard_cases_crosscheck "verification;slow" 3600)
+events_hard_cases(events_hard_cases_fast_pairs "verification" 120 --quick --fast)
+events_hard_cases(events_hard_cases_fast "verification;slow" 3600 --fast)
 # The fast events backend's force-history errors on the paper scene (docs/events.md "The fast backend",
 # ~30 s); fails if it locates another number of switches than the reference at the same tolerance.
 add_test(NAME events_fast_backend_errors

@@ -19,6 +19,13 @@ template <class S> bool hertz_loop(const ChainModel<S>& md)
     return md.pp.p.model == ContactModel::hertz && !md.pp.p.adhesion;
 }
 
+/// The repulsive stiffness \f$2E^*\sqrt{R_0h^+}\f$ of a Hertz contact at overlap \p h, \f$h^+ = \max(h, 0)\f$,
+/// with \p two_E \f$= 2E^*\f$: update()'s value for ContactModel::hertz (\f$+0\f$ for \f$h \le 0\f$).
+template <class S> S hertz_stiffness(const S& two_E, const S& R0, const S& h)
+{
+    return two_E * sqrt_rn(R0 * (h > S(0) ? h : S(0)));
+}
+
 /// The fast backend.
 struct Backend {
     static constexpr const char* name = "fast";
@@ -37,9 +44,8 @@ struct Backend {
         S* __restrict k = st.k_rep.data();
         for (std::size_t j = 1; j < n; ++j) {
             const S h = u[j - 1] - u[j];
-            const S hp = h > S(0) ? h : S(0);
-            f[j] = detail::hertz_force_c(c, hp);
-            if constexpr (Monitor) k[j] = two_E * sqrt_rn(R0 * hp);
+            f[j] = detail::hertz_force_c(c, h > S(0) ? h : S(0));
+            if constexpr (Monitor) k[j] = hertz_stiffness(two_E, R0, h);
         }
     }
 
@@ -53,7 +59,7 @@ struct Backend {
             const S h = st.u[j - 1] - st.u[j];
             st.hist[j].regime = h > S(0) ? Regime::elastic : Regime::separated;
             st.hist[j].h_prev = h;
-            st.k_rep[j] = two_E * sqrt_rn(R0 * (h > S(0) ? h : S(0)));
+            st.k_rep[j] = hertz_stiffness(two_E, R0, h);
         }
     }
 };

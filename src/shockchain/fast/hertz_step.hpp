@@ -85,13 +85,6 @@ inline double max_lane(const v4& x)
 }
 } // namespace lanes
 
-/// The Hertz stiffness \f$2E^*\sqrt{R_0 h^+}\f$ of fast::Backend's loop and of update().
-inline double hertz_stiffness(const ContactLaw<double>& pp, double h)
-{
-    const double hp = h > 0.0 ? h : 0.0;
-    return 2.0 * pp.p.E_star * sqrt_rn(pp.p.R0 * hp);
-}
-
 /// What pass 3 keeps of the pair sums \f$g_i = r_i + r_{i+1}\f$, \f$r_j = \sqrt{h_j^+}\f$, lane by lane: the
 /// largest and the first pair that has it, and the second largest (of the multiset: a tie is both).
 struct PairScan {
@@ -126,7 +119,8 @@ inline double largest_stiffness_pair(const ChainModel<double>& md, const ChainSt
     const std::size_t n = static_cast<std::size_t>(md.n);
     const double* u = st.u.data();
     const auto h_of = [&](std::size_t j) { return j == 0 || j == n ? 0.0 : u[j - 1] - u[j]; };
-    const auto K = [&](std::size_t j) { return j == 0 || j == n ? k[j] : hertz_stiffness(md.pp, h_of(j)); };
+    const double two_E = 2.0 * md.pp.p.E_star, R0 = md.pp.p.R0;
+    const auto K = [&](std::size_t j) { return j == 0 || j == n ? k[j] : hertz_stiffness(two_E, R0, h_of(j)); };
     double km = 0.0;
     const auto pair = [&](std::size_t i) {
         const double kp = K(i) + K(i + 1);
