@@ -91,6 +91,8 @@ struct ReferenceBackend {
     }
     /// The histories are always current here (the fast backend may defer them).
     template <class S> static void sync_histories(const ChainModel<S>&, ChainState<S>&) {}
+    /// What a backend keeps from one step to the next besides the state: nothing here.
+    struct Workspace {};
 };
 
 /// Contact forces at the current displacements and the net force of the hammer (hydraulic force minus

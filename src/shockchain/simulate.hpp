@@ -48,7 +48,7 @@ using Progress = std::function<void(double)>;
 /// whether the hydraulic force was removed in this step.
 template <class Backend, class S>
 bool step_and_scan(const ChainModel<S>& md, ChainState<S>& st, EnergyAudit<S>& audit, StepScan<S>& sc,
-                   fast::Workspace& ws)
+                   typename Backend::Workspace& ws)
 {
     if constexpr (std::is_same_v<Backend, fast::Backend> && std::is_same_v<S, double>)
         if (fast::hertz_loop(md)) return fast::hertz_step(md, st, audit, sc, ws);
@@ -65,7 +65,7 @@ void integrate_steps(const ChainModel<S>& md, ChainState<S>& st, long long steps
                      Observe&& observe)
 {
     StepScan<S> sc;
-    fast::Workspace ws;
+    typename Backend::Workspace ws;
     for (long long k = 0; k < steps; ++k) {
         const bool switched = step_and_scan<Backend>(md, st, audit, sc, ws);
         observe(st, switched, sc);

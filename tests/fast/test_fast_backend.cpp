@@ -737,7 +737,8 @@ std::string hertz_step_diff(const RunSetup<double>& r, const ChainState<double>&
     const ChainModel<double>& md = r.model;
     ChainState<double> fst = st0, ref = st0;
     EnergyAudit<double> audit_f(md, st0), audit_r(md, st0);
-    fast::Workspace ws_f, ws_r;
+    fast::Backend::Workspace ws_f;
+    ReferenceBackend::Workspace ws_r;
     Diff d;
     for (int step = 0; step < 3; ++step) {
         StepScan<double> sf, sr;

@@ -30,6 +30,12 @@ template <class S> S hertz_stiffness(const S& two_E, const S& R0, const S& h)
 struct Backend {
     static constexpr const char* name = "fast";
 
+    /// What fast::hertz_step() keeps from one step to the next: \f$r_j = \sqrt{h_j^+}\f$, \f$j = 0..N\f$
+    /// (\f$r_0 = r_N = 0\f$), of the last step.
+    struct Workspace {
+        Column<double> r;
+    };
+
     /// Forces of the particle contacts \f$1..N-1\f$. The Hertz loop evaluates update()'s branch of
     /// ContactModel::hertz at \f$h^+ = \max(h, 0)\f$: \f$c\,h^+\sqrt{h^+}\f$ and \f$2E^*\sqrt{R_0h^+}\f$ are
     /// \f$+0\f$ at \f$h^+ = 0\f$, as update() sets them for \f$h \le 0\f$. It leaves the histories alone:

@@ -142,18 +142,12 @@ inline double largest_stiffness_pair(const ChainModel<double>& md, const ChainSt
     return km;
 }
 
-/// The memory hertz_step() keeps from one step to the next: \f$r_j = \sqrt{h_j^+}\f$, \f$j = 0..N\f$
-/// (\f$r_0 = r_N = 0\f$), of the last step.
-struct Workspace {
-    Column<double> r;
-};
-
 /// One step of the chain \p md, as step_and_scan() with the fast backend, for a chain whose particle
 /// contacts take the Hertz loop (hertz_loop()). Adds the step's trapezoid work to \p audit, writes the
 /// StepScan of the new state to \p sc, and returns whether the hydraulic force was removed in this step.
 /// Leaves the stiffnesses of the particle contacts to fast::Backend::sync_histories().
 inline bool hertz_step(const ChainModel<double>& md, ChainState<double>& st, EnergyAudit<double>& audit,
-                       StepScan<double>& sc, Workspace& ws)
+                       StepScan<double>& sc, Backend::Workspace& ws)
 {
     using namespace lanes;
     const std::size_t n = static_cast<std::size_t>(md.n);
